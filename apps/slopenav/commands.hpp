@@ -1,0 +1,16 @@
+#pragma once
+// The subcommands of the `slopenav` program. Each lives in its own file and registers itself on
+// the parent it is given; a command's callback throws on failure and main() reports the error.
+
+#include <filesystem>
+
+#include <CLI/CLI.hpp>
+
+namespace slopenav::app {
+
+/// Options shared by every subcommand.
+struct GlobalOptions {
+  std::filesystem::path config_dir;  ///< folder of the YAML configuration (vehicle.yaml, ...)
+};
+
+}  // namespace slopenav::app

@@ -1,0 +1,37 @@
+// slopenav: the command-line program. `slopenav --help` lists the subcommands.
+
+#include <cstdio>
+#include <exception>
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "commands.hpp"
+#include "slopenav/common/config.hpp"
+
+int main(int argc, char** argv) {
+  // Logs go to stderr so that stdout carries only a command's requested output (e.g. JSON).
+  spdlog::set_default_logger(spdlog::stderr_color_st("slopenav"));
+  spdlog::set_pattern("[%l] %v");
+
+  slopenav::app::GlobalOptions options;
+  options.config_dir = SLOPENAV_CONFIG_DIR;
+
+  CLI::App app{"slopenav: LiDAR quadrotor navigation for slope inspection in dense vegetation"};
+  app.require_subcommand(1);
+  app.add_option("--config", options.config_dir, "folder of the YAML configuration")
+      ->check(CLI::ExistingDirectory);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const slopenav::ConfigError& e) {
+    std::fprintf(stderr, "slopenav: configuration error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "slopenav: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

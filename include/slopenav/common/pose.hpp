@@ -1,0 +1,33 @@
+#pragma once
+// Rigid transforms.
+
+#include "slopenav/common/time.hpp"
+#include "slopenav/common/types.hpp"
+
+namespace slopenav {
+
+/// A rigid transform from a child frame into a parent frame: p_parent = R * p_child + t.
+struct Pose {
+  Vec3 position = Vec3::Zero();
+  Quat orientation = Quat::Identity();
+
+  Vec3 apply(const Vec3& p_child) const { return orientation * p_child + position; }
+  Vec3 rotate(const Vec3& v_child) const { return orientation * v_child; }
+  Pose compose(const Pose& child) const {
+    return {apply(child.position), (orientation * child.orientation).normalized()};
+  }
+  Pose inverse() const {
+    const Quat q_inv = orientation.conjugate();
+    return {-(q_inv * position), q_inv};
+  }
+};
+
+struct StampedPose {
+  TimeNs stamp = 0;
+  Pose pose;
+};
+
+/// Linear interpolation of position and spherical interpolation of orientation; `s` in [0, 1].
+Pose interpolate(const Pose& a, const Pose& b, double s);
+
+}  // namespace slopenav

@@ -1,0 +1,3 @@
+slopenav_module(common
+  SOURCES types.cpp rng.cpp stats.cpp config.cpp
+  DEPS Eigen3::Eigen yaml-cpp fmt::fmt spdlog::spdlog)

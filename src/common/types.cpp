@@ -1,0 +1,33 @@
+#include "slopenav/common/pose.hpp"
+#include "slopenav/common/types.hpp"
+
+#include <cmath>
+
+namespace slopenav {
+
+double wrapAngle(double angle) {
+  double a = std::fmod(angle + kPi, 2.0 * kPi);
+  if (a <= 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+double yawOf(const Quat& q) {
+  // Heading of the body x axis projected on the horizontal plane; well defined for any tilt
+  // below 90 degrees.
+  const Vec3 x = q * Vec3::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+Quat yawRotation(double yaw) { return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())); }
+
+Mat3 skew(const Vec3& a) {
+  Mat3 m;
+  m << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return m;
+}
+
+Pose interpolate(const Pose& a, const Pose& b, double s) {
+  return {a.position + s * (b.position - a.position), a.orientation.slerp(s, b.orientation)};
+}
+
+}  // namespace slopenav

@@ -1,0 +1,3 @@
+slopenav_test(test_common
+  SOURCES test_config.cpp test_rng.cpp test_stats.cpp test_types.cpp
+  DEPS slopenav::common)
