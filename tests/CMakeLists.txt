@@ -1,2 +1,5 @@
-add_subdirectory(common)
-add_subdirectory(msgs)
+foreach(module IN LISTS SLOPENAV_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
