@@ -1,0 +1,88 @@
+#pragma once
+// The pilot's script: the `pilot:` section of a scenario file.
+//
+//   pilot:
+//     rate_hz: 10                  # RC transmitter rate, Hz
+//     speed_mps: 1.1               # cruise speed along the route
+//     full_stick_speed_mps: 2.0    # what the pilot believes full stick means, horizontally
+//     full_stick_climb_mps: 1.0    #   ... vertically
+//     full_stick_yaw_rate_deg_s: 114.6
+//     gain_level: 0                # gain switch position 0, 1, 2
+//     mode: assisted               # mode switch: assisted | manual
+//     gimbal: 0.0                  # gimbal channel, [-1, 1]
+//     noise: 0.05                  # erratic stick noise (std of a filtered process); 0: none
+//     noise_correlation_s: 0.5     # correlation time of that process
+//     jerk_rate_hz: 0.05           # occasional jerky inputs (only when noise > 0)
+//     jerk_amplitude: 0.5
+//     jerk_duration_s: 0.3
+//     arrival_radius_m: 0.3        # a waypoint is reached within this distance
+//     skill: {approach_gain_per_s: 1.0, speed_feedback_gain: 0.5, reaction_time_s: 0.2,
+//             yaw_gain_per_s: 1.5, yaw_min_distance_m: 1.0}
+//     waypoints:                   # followed in order
+//       - {p: [x, y, z], hold_s: 0}
+//     segments:                    # timed overrides, seconds from the start of the flight
+//       - {start_s: 10, duration_s: 3, forward: 1.0, left: 0.0, up: 0.0, yaw: 0.0}
+//       - {start_s: 20, duration_s: 5, push_toward: [x, y, z], strength: 1.0}
+//
+// Validation: unknown keys (through the caller's finish()), ranges, a segment with both sticks
+// and push_toward (or strength without push_toward), and overlapping segments are errors.
+
+#include <optional>
+#include <vector>
+
+#include "slopenav/common/config.hpp"
+#include "slopenav/common/types.hpp"
+#include "slopenav/msgs/joystick.hpp"
+
+namespace slopenav::vehicle {
+
+struct PilotWaypoint {
+  Vec3 position = Vec3::Zero();  ///< world, m
+  double hold_s = 0.0;           ///< hover there this long before going on
+};
+
+struct PilotSegment {
+  double start_s = 0.0;
+  double duration_s = 0.0;
+  /// Fixed sticks (forward, left, up, yaw) when push_toward is absent.
+  double forward = 0.0, left = 0.0, up = 0.0, yaw = 0.0;
+  /// An adverse push: full-strength sticks toward this world point.
+  std::optional<Vec3> push_toward;
+  double strength = 1.0;
+
+  bool contains(double elapsed_s) const { return elapsed_s >= start_s && elapsed_s < start_s + duration_s; }
+};
+
+/// How the emulated person flies (defaults: a calm, practised pilot).
+struct PilotSkill {
+  double approach_gain_per_s = 1.0;  ///< desired speed per metre to a waypoint when slowing
+  double speed_feedback_gain = 0.5;  ///< extra stick per unit of speed error (of full stick)
+  double reaction_time_s = 0.2;      ///< first-order lag of the hands
+  double yaw_gain_per_s = 1.5;       ///< yaw rate per radian of heading error
+  double yaw_min_distance_m = 1.0;   ///< turn toward the waypoint only when farther than this
+};
+
+struct PilotScript {
+  double rate_hz = 10.0;
+  double speed_mps = 1.1;
+  double full_stick_speed_mps = 2.0;
+  double full_stick_climb_mps = 1.0;
+  double full_stick_yaw_rate = 2.0;  ///< rad/s
+  int gain_level = 0;
+  msgs::FlightMode mode = msgs::FlightMode::Assisted;
+  double gimbal = 0.0;
+  double noise = 0.0;
+  double noise_correlation_s = 0.5;
+  double jerk_rate_hz = 0.05;
+  double jerk_amplitude = 0.5;
+  double jerk_duration_s = 0.3;
+  double arrival_radius_m = 0.3;
+  PilotSkill skill;
+  std::vector<PilotWaypoint> waypoints;
+  std::vector<PilotSegment> segments;
+
+  /// Reads the `pilot:` mapping of a scenario.
+  static PilotScript fromYaml(const ConfigNode& node);
+};
+
+}  // namespace slopenav::vehicle
