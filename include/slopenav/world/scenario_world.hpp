@@ -1,0 +1,34 @@
+#pragma once
+// The world half of a scenario file (config/scenarios/<name>.yaml): its seed, `world:`,
+// `actors:`, the drone's start and the pilot's route, which the generator keeps clear.
+//
+// The file is parsed here on its own, so the other sections (pilot script, planner overrides)
+// stay with their owners; `world:` and `actors:` are validated completely (unknown keys,
+// types and ranges).
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "slopenav/world/world.hpp"
+#include "slopenav/world/world_spec.hpp"
+
+namespace slopenav::world {
+
+struct ScenarioWorldSpec {
+  std::uint64_t seed = 1;
+  WorldSpec world;  ///< world.route = start position followed by the pilot's waypoints
+  std::vector<Actor> actors;
+  Vec3 start_position = Vec3::Zero();
+  double start_yaw = 0.0;
+};
+
+ScenarioWorldSpec readScenarioWorld(const std::filesystem::path& scenario_file);
+
+/// generateWorld(spec.world, spec.seed) with the scenario's actors.
+World buildScenarioWorld(const ScenarioWorldSpec& spec);
+
+/// Length of a polyline (e.g. a route), m.
+double polylineLength(const std::vector<Vec3>& points);
+
+}  // namespace slopenav::world
