@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -32,7 +33,21 @@ struct ConfigNode::State {
   std::string source;
   std::string prefix;  // dotted path of this mapping, "" at the top level
   std::set<std::string, std::less<>> read_keys;
-  std::vector<std::shared_ptr<State>> children;
+  // Children by key (list items as "key[i]"): asking twice for the same child yields the same
+  // state, so keys read by two owners of one section (e.g. the route and the pilot script both
+  // reading `pilot.waypoints`) all count as read.
+  std::map<std::string, std::shared_ptr<State>, std::less<>> children;
+
+  std::shared_ptr<State> childState(const std::string& key, const YAML::Node& n, const std::string& path) {
+    auto& slot = children[key];
+    if (!slot) {
+      slot = std::make_shared<State>();
+      slot->node = n;
+      slot->source = source;
+      slot->prefix = path;
+    }
+    return slot;
+  }
 };
 
 ConfigNode::ConfigNode(std::shared_ptr<State> state) : state_(std::move(state)) {}
@@ -118,12 +133,7 @@ std::optional<ConfigNode> ConfigNode::optionalChild(std::string_view key) const 
   }
   const YAML::Node n = valueOf(key);
   if (!n.IsMap()) fail(key, "expected a mapping, got " + describeValue(n));
-  auto state = std::make_shared<State>();
-  state->node = n;
-  state->source = state_->source;
-  state->prefix = keyPath(key);
-  state_->children.push_back(state);
-  return ConfigNode(state);
+  return ConfigNode(state_->childState(std::string(key), n, keyPath(key)));
 }
 
 std::vector<ConfigNode> ConfigNode::childList(std::string_view key) const {
@@ -137,12 +147,7 @@ std::vector<ConfigNode> ConfigNode::childList(std::string_view key) const {
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string item_key = fmt::format("{}[{}]", key, i);
     if (!n[i].IsMap()) fail(item_key, "expected a mapping, got " + describeValue(n[i]));
-    auto state = std::make_shared<State>();
-    state->node = n[i];
-    state->source = state_->source;
-    state->prefix = keyPath(item_key);
-    state_->children.push_back(state);
-    out.push_back(ConfigNode(state));
+    out.push_back(ConfigNode(state_->childState(item_key, n[i], keyPath(item_key))));
   }
   return out;
 }
@@ -250,6 +255,27 @@ void ConfigNode::read(std::string_view key, Vec3& value, const Range& range) con
   value = Vec3(v[0], v[1], v[2]);
 }
 
+void ConfigNode::read(std::string_view key, std::vector<Vec3>& points, const Range& range) const {
+  if (!has(key)) {
+    state_->read_keys.emplace(key);
+    return;
+  }
+  const YAML::Node n = valueOf(key);
+  if (!n.IsSequence()) fail(key, "expected a list of [x, y, z] points, got " + describeValue(n));
+  std::vector<Vec3> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string item_key = fmt::format("{}[{}]", key, i);
+    if (!n[i].IsSequence() || n[i].size() != 3) fail(item_key, "expected a list of 3 numbers, got " + describeValue(n[i]));
+    Vec3 p;
+    for (int axis = 0; axis < 3; ++axis) {
+      p[axis] = asNumber(*this, item_key, n[i][axis]);
+      checkRange(*this, item_key, p[axis], range, n[i][axis].Scalar());
+    }
+    out.push_back(p);
+  }
+  points = std::move(out);
+}
+
 void ConfigNode::finish() const {
   for (const auto& kv : state_->node) {
     const std::string key = kv.first.as<std::string>();
@@ -257,7 +283,7 @@ void ConfigNode::finish() const {
       fail(key, fmt::format("unknown key (allowed here: {})", fmt::join(state_->read_keys, ", ")));
     }
   }
-  for (const auto& c : state_->children) ConfigNode(c).finish();
+  for (const auto& [key, child] : state_->children) ConfigNode(child).finish();
 }
 
 }  // namespace slopenav

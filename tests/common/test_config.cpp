@@ -127,3 +127,22 @@ TEST(Config, DegreesAreStoredInRadians) {
   root.readDegrees("angle_deg", r, Range::closed(-180, 180));
   EXPECT_NEAR(r, slopenav::kPi / 2, 1e-12);
 }
+
+TEST(Config, AChildReadByTwoOwnersCountsBothOwnersKeys) {
+  const auto root = ConfigNode::fromString("pilot: {rate_hz: 10, waypoints: [[1, 2, 3]]}\n", "s.yaml");
+  std::vector<slopenav::Vec3> route;
+  root.child("pilot").read("waypoints", route, Range::any());
+  double rate = 0.0;
+  root.child("pilot").read("rate_hz", rate, Range::positive());
+  EXPECT_NO_THROW(root.finish());
+  ASSERT_EQ(route.size(), 1u);
+  EXPECT_DOUBLE_EQ(route[0].z(), 3.0);
+}
+
+TEST(Config, PointListsAreCheckedPerItem) {
+  const auto root = ConfigNode::fromString("targets: [[0, 0, 1], [5, 1]]\n", "s.yaml");
+  std::vector<slopenav::Vec3> targets;
+  expectConfigError([&] { root.read("targets", targets, Range::any()); }, {"s.yaml", "targets[1]", "3 numbers"});
+  const auto far = ConfigNode::fromString("targets: [[0, 0, 1e9]]\n", "s.yaml");
+  expectConfigError([&] { far.read("targets", targets, Range::closed(-1e4, 1e4)); }, {"targets[0]", "got 1e9"});
+}

@@ -89,6 +89,8 @@ class ConfigNode {
   /// A sequence of numbers, each in `range`; `exact_size` 0 means any length.
   void read(std::string_view key, std::vector<double>& values, const Range& range,
             std::size_t exact_size = 0) const;
+  /// A list of [x, y, z] points, each coordinate in `range`.
+  void read(std::string_view key, std::vector<Vec3>& points, const Range& range) const;
   /// An angle written in degrees in the file, stored in radians.
   void readDegrees(std::string_view key, double& radians, const Range& degrees_range) const;
 
@@ -104,5 +106,15 @@ class ConfigNode {
   YAML::Node valueOf(std::string_view key) const;  // marks the key as read
   std::shared_ptr<State> state_;
 };
+
+/// Loads a whole file into a parameter struct with `static T fromYaml(const ConfigNode&)`, then
+/// rejects every key it did not read.
+template <typename T>
+T loadConfigFile(const std::filesystem::path& file) {
+  const ConfigNode root = ConfigNode::loadFile(file);
+  T value = T::fromYaml(root);
+  root.finish();
+  return value;
+}
 
 }  // namespace slopenav
