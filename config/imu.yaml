@@ -1,12 +1,9 @@
 # The IMU (the Mid-360's built-in ICM-40609-class part). SI units; angles in degrees only in
 # *_deg keys. Every key is optional; the values below are the defaults. See docs/vehicle.md.
+# The IMU's position on the drone is not set here: it sits inside the Mid-360, so it follows
+# the LiDAR mounting and IMU offset of lidar.yaml.
 
 rate_hz: 200.0                    # sample rate, [1, 10000]
-imu_in_body:                      # IMU pose in the body frame (FLU, origin at the centre of mass)
-  # The LiDAR mount (0, 0, 0.10) m, level, plus the IMU offset (11.0, 23.29, -44.12) mm of the
-  # real Mid-360 from its LiDAR origin. Each coordinate in [-10, 10] m.
-  position: [0.011, 0.02329, 0.05588]
-  rpy_deg: [0.0, 0.0, 0.0]        # roll, pitch, yaw of the IMU axes (R = Rz Ry Rx), [-180, 180]
 gyro_noise_density: 7.854e-5      # rad/s/sqrt(Hz) = 4.5 mdps/sqrt(Hz) (ICM-40609-D datasheet), [0, 1]
 accel_noise_density: 9.807e-4     # m/s^2/sqrt(Hz) = 100 ug/sqrt(Hz) (datasheet), [0, 10]
 gyro_bias_random_walk: 2.0e-5     # rad/s^2/sqrt(Hz), typical of the MEMS class, [0, 1]

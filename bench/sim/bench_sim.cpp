@@ -73,7 +73,7 @@ double patternCoverage(const msgs::Mid360Pattern& pattern, double duration_s) {
 
 void runBenchSim(const BenchSimOptions& o, const SimBenchFigures& add_realtime_factor) {
   Stopwatch clock;
-  const world::ScenarioWorldSpec scenario = world::readScenarioWorld(o.scenario);
+  const world::ScenarioWorldSpec scenario = world::readScenarioWorld(ConfigNode::loadFile(o.scenario));
   const world::World world = world::buildScenarioWorld(scenario);
   const double generation_ms = clock.elapsedMs();
   clock.restart();

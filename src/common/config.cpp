@@ -276,6 +276,13 @@ void ConfigNode::read(std::string_view key, std::vector<Vec3>& points, const Ran
   points = std::move(out);
 }
 
+void ConfigNode::readPose(Pose& pose, const Range& position_range) const {
+  read("position_m", pose.position, position_range);
+  Vec3 rpy_deg = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  read("rpy_deg", rpy_deg, Range::closed(-180.0, 180.0));
+  if (rpy_deg.allFinite()) pose.orientation = rotationFromRollPitchYaw(rpy_deg * (kPi / 180.0));
+}
+
 void ConfigNode::finish() const {
   for (const auto& kv : state_->node) {
     const std::string key = kv.first.as<std::string>();

@@ -20,6 +20,12 @@ double yawOf(const Quat& q) {
 
 Quat yawRotation(double yaw) { return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())); }
 
+Quat rotationFromRollPitchYaw(const Vec3& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+      .normalized();
+}
+
 Mat3 skew(const Vec3& a) {
   Mat3 m;
   m << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;

@@ -3,14 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "slopenav/vehicle/pose_yaml.hpp"
-
 namespace slopenav::vehicle {
 
 ImuParams ImuParams::fromYaml(const ConfigNode& node) {
   ImuParams p;
   node.read("rate_hz", p.rate_hz, Range::closed(1.0, 10000.0));
-  if (auto pose = node.optionalChild("imu_in_body")) p.imu_in_body = readPose(*pose, p.imu_in_body);
   node.read("gyro_noise_density", p.gyro_noise_density, Range::closed(0.0, 1.0));
   node.read("accel_noise_density", p.accel_noise_density, Range::closed(0.0, 10.0));
   node.read("gyro_bias_random_walk", p.gyro_bias_random_walk, Range::closed(0.0, 1.0));

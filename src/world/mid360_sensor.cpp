@@ -19,12 +19,6 @@ constexpr std::uint64_t kReturnStream = 0x5245540000000002ull;  // blind decisio
 // Firings cast per Embree batch (sensor-frame directions and rays live on the stack).
 constexpr std::size_t kBatch = 256;
 
-Quat rotationFromRpy(const Vec3& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
-      .normalized();
-}
-
 }  // namespace
 
 Mid360SensorConfig Mid360SensorConfig::fromYaml(const ConfigNode& root) {
@@ -54,11 +48,7 @@ Mid360SensorConfig Mid360SensorConfig::fromYaml(const ConfigNode& root) {
     }
   }
   if (auto e = root.optionalChild("extrinsic")) {
-    Vec3 position = c.body_from_lidar.position;
-    e->read("position_m", position, Range::closed(-2.0, 2.0));
-    Vec3 rpy_deg = Vec3::Zero();
-    e->read("rpy_deg", rpy_deg, Range::closed(-180.0, 180.0));
-    c.body_from_lidar = Pose{position, rotationFromRpy(rpy_deg * (kPi / 180.0))};
+    e->readPose(c.body_from_lidar, Range::closed(-2.0, 2.0));
     e->read("imu_offset_m", c.imu_offset_m, Range::closed(-0.5, 0.5));
   }
   return c;

@@ -7,8 +7,7 @@
 
 namespace slopenav::world {
 
-ScenarioWorldSpec readScenarioWorld(const std::filesystem::path& scenario_file) {
-  const ConfigNode root = ConfigNode::loadFile(scenario_file);
+ScenarioWorldSpec readScenarioWorld(const ConfigNode& root) {
   ScenarioWorldSpec s;
   int seed = 1;
   root.read("seed", seed, 0, std::numeric_limits<int>::max());
@@ -19,10 +18,8 @@ ScenarioWorldSpec readScenarioWorld(const std::filesystem::path& scenario_file) 
   start.readDegrees("yaw_deg", s.start_yaw, Range::closed(-360.0, 360.0));
   const ConfigNode world = root.child("world");
   s.world = WorldSpec::fromYaml(world);
-  world.finish();
   const std::vector<ConfigNode> actors = root.childList("actors");
   s.actors = actorsFromYaml(actors);
-  for (const ConfigNode& a : actors) a.finish();
   s.world.route.push_back(s.start_position);
   if (auto pilot = root.optionalChild("pilot")) {
     for (const ConfigNode& w : pilot->childList("waypoints")) {

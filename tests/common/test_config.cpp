@@ -146,3 +146,16 @@ TEST(Config, PointListsAreCheckedPerItem) {
   const auto far = ConfigNode::fromString("targets: [[0, 0, 1e9]]\n", "s.yaml");
   expectConfigError([&] { far.read("targets", targets, Range::closed(-1e4, 1e4)); }, {"targets[0]", "got 1e9"});
 }
+
+TEST(Config, PosesReadPositionAndRollPitchYaw) {
+  const auto root = ConfigNode::fromString("mount: {position_m: [0, 0, 0.1], rpy_deg: [0, 0, 90]}\nbare: {}\n", "x.yaml");
+  slopenav::Pose pose;
+  root.child("mount").readPose(pose, Range::closed(-1, 1));
+  EXPECT_TRUE(pose.apply(slopenav::Vec3::UnitX()).isApprox(slopenav::Vec3(0, 1, 0.1), 1e-12));
+  slopenav::Pose kept{slopenav::Vec3(1, 2, 3), slopenav::yawRotation(0.5)};
+  root.child("bare").readPose(kept, Range::any());
+  EXPECT_NEAR(slopenav::yawOf(kept.orientation), 0.5, 1e-12);
+  EXPECT_NO_THROW(root.finish());
+  const auto bad = ConfigNode::fromString("rpy_deg: [0, 0, 270]\n", "x.yaml");
+  expectConfigError([&] { bad.readPose(kept, Range::any()); }, {"rpy_deg", "[-180, 180]"});
+}

@@ -209,11 +209,10 @@ TEST(ImuModel, VibrationNoiseScalesWithRotorLoad) {
 
 TEST(ImuParams, ConfigErrors) {
   const auto load = [](const std::string& text) { testing::loadStrict<ImuParams>(text, "imu.yaml"); };
-  EXPECT_NO_THROW(load("imu_in_body: {position: [0, 0, 0.1], rpy_deg: [180, 0, 0]}"));
+  EXPECT_NO_THROW(load("rate_hz: 400\noutput_in_g: true"));
   EXPECT_THROW(load("gyro_noise_density: -1"), ConfigError);
   EXPECT_THROW(load("output_in_g: maybe"), ConfigError);
-  EXPECT_THROW(load("imu_in_body: {position: [0, 0]}"), ConfigError);
-  EXPECT_THROW(load("imu_in_body: {offset: [0, 0, 0]}"), ConfigError);  // unknown key
+  EXPECT_THROW(load("imu_in_body: {position: [0, 0, 0]}"), ConfigError);  // set in lidar.yaml
   EXPECT_THROW(load("rate: 200"), ConfigError);
 }
 

@@ -59,8 +59,6 @@ TEST(VehicleConfig, ShippedFilesLoadAndMatchTheDefaults) {
 
   const ImuParams i;
   expectNear(files.imu.rate_hz, i.rate_hz);
-  expectNear(files.imu.imu_in_body.position, i.imu_in_body.position);
-  EXPECT_LT(files.imu.imu_in_body.orientation.angularDistance(i.imu_in_body.orientation), 1e-9);
   expectNear(files.imu.gyro_noise_density, i.gyro_noise_density);
   expectNear(files.imu.accel_noise_density, i.accel_noise_density);
   expectNear(files.imu.gyro_bias_random_walk, i.gyro_bias_random_walk);

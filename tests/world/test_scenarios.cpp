@@ -48,7 +48,9 @@ class ScenarioRoute : public ::testing::TestWithParam<Expected> {};
 
 TEST_P(ScenarioRoute, LoadsAndItsRouteIsFlyable) {
   const Expected& expected = GetParam();
-  const ScenarioWorldSpec spec = readScenarioWorld(scenarioFile(expected.name));
+  const ConfigNode root = ConfigNode::loadFile(scenarioFile(expected.name));
+  const ScenarioWorldSpec spec = readScenarioWorld(root);
+  root.child("world").finish();  // the world section alone is complete
   World world = buildScenarioWorld(spec);
   EXPECT_EQ(world.actors.size(), spec.actors.size());
   world.actors.clear();  // static obstacles only: actors move into the route by design
@@ -102,11 +104,13 @@ TEST(Scenarios, UnknownKeysInTheWorldSectionAreRejected) {
     out << "seed: 1\nstart: {position: [0, 0, 1]}\nworld:\n  terrain: {inclination_deg: 30}\n  tres: {}\n";
   }
   try {
-    readScenarioWorld(file);
+    const ConfigNode root = ConfigNode::loadFile(file);
+    readScenarioWorld(root);
+    root.finish();
     FAIL() << "an unknown key was accepted";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("world.tres"), std::string::npos) << e.what();
   }
   std::filesystem::remove(file);
-  EXPECT_THROW(readScenarioWorld(scenarioFile("no-such-scenario")), ConfigError);
+  EXPECT_THROW(readScenarioWorld(ConfigNode::loadFile(scenarioFile("no-such-scenario"))), ConfigError);
 }

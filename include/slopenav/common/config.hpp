@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "slopenav/common/pose.hpp"
 #include "slopenav/common/types.hpp"
 
 namespace YAML {
@@ -91,6 +92,9 @@ class ConfigNode {
             std::size_t exact_size = 0) const;
   /// A list of [x, y, z] points, each coordinate in `range`.
   void read(std::string_view key, std::vector<Vec3>& points, const Range& range) const;
+  /// A rigid pose written as the keys `position_m: [x, y, z]` (each in `position_range`) and
+  /// `rpy_deg: [roll, pitch, yaw]` (R = Rz Ry Rx) of this node; absent keys keep `pose`'s value.
+  void readPose(Pose& pose, const Range& position_range) const;
   /// An angle written in degrees in the file, stored in radians.
   void readDegrees(std::string_view key, double& radians, const Range& degrees_range) const;
 

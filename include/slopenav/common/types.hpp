@@ -34,6 +34,9 @@ double yawOf(const Quat& orientation);
 /// Rotation about world z by `yaw`.
 Quat yawRotation(double yaw);
 
+/// Rotation from roll, pitch, yaw (radians): R = Rz(yaw) * Ry(pitch) * Rx(roll).
+Quat rotationFromRollPitchYaw(const Vec3& rpy);
+
 /// Skew-symmetric matrix with skew(a) * b == a.cross(b).
 Mat3 skew(const Vec3& a);
 

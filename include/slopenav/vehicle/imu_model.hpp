@@ -26,7 +26,9 @@ namespace slopenav::vehicle {
 struct ImuParams {
   double rate_hz = 200.0;
   /// The IMU in the body frame. Default: the LiDAR mount (0, 0, 0.10) m, level, plus the
-  /// Mid-360's IMU offset (11.0, 23.29, -44.12) mm from the LiDAR origin.
+  /// Mid-360's IMU offset (11.0, 23.29, -44.12) mm from the LiDAR origin. Not read from
+  /// imu.yaml: the simulator derives it from the LiDAR mounting in lidar.yaml, the one place
+  /// where the sensor's pose is configured.
   Pose imu_in_body{Vec3(0.011, 0.02329, 0.10 - 0.04412), Quat::Identity()};
   /// ICM-40609-D datasheet: 4.5 mdps/sqrt(Hz) and 100 ug/sqrt(Hz).
   double gyro_noise_density = degToRad(4.5e-3);    ///< rad/s/sqrt(Hz)

@@ -2,14 +2,15 @@
 // The world half of a scenario file (config/scenarios/<name>.yaml): its seed, `world:`,
 // `actors:`, the drone's start and the pilot's route, which the generator keeps clear.
 //
-// The file is parsed here on its own, so the other sections (pilot script, planner overrides)
-// stay with their owners; `world:` and `actors:` are validated completely (unknown keys,
-// types and ranges).
+// Only the world's sections are read here; the other sections (pilot script, planner
+// overrides) stay with their owners, and whoever reads the whole file calls finish() on it,
+// which then validates `world:` and `actors:` completely (unknown keys, types and ranges).
 
 #include <cstdint>
 #include <filesystem>
 #include <vector>
 
+#include "slopenav/common/config.hpp"
 #include "slopenav/world/world.hpp"
 #include "slopenav/world/world_spec.hpp"
 
@@ -23,7 +24,7 @@ struct ScenarioWorldSpec {
   double start_yaw = 0.0;
 };
 
-ScenarioWorldSpec readScenarioWorld(const std::filesystem::path& scenario_file);
+ScenarioWorldSpec readScenarioWorld(const ConfigNode& scenario_root);
 
 /// generateWorld(spec.world, spec.seed) with the scenario's actors.
 World buildScenarioWorld(const ScenarioWorldSpec& spec);
