@@ -18,6 +18,12 @@ using Vec4 = Eigen::Vector4d;
 using Mat3 = Eigen::Matrix3d;
 using Quat = Eigen::Quaterniond;
 
+/// A sphere, e.g. one of the spheres that approximate the drone's body for collision checks.
+struct Sphere {
+  Vec3 center = Vec3::Zero();  ///< m
+  double radius = 0.0;         ///< m
+};
+
 /// Standard gravity (m/s^2). The world's gravity vector is (0, 0, -kGravity).
 inline constexpr double kGravity = 9.80665;
 inline constexpr double kPi = 3.14159265358979323846;

@@ -18,7 +18,6 @@
 #include "slopenav/common/config.hpp"
 #include "slopenav/common/pose.hpp"
 #include "slopenav/common/types.hpp"
-#include "slopenav/vehicle/sphere.hpp"
 
 namespace slopenav::vehicle {
 

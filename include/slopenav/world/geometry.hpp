@@ -61,12 +61,6 @@ struct Curve {
   std::vector<CurvePoint> points;  ///< at least two for a segment to exist
 };
 
-/// A world-frame sphere, e.g. one of the spheres that approximate the drone's body.
-struct Sphere {
-  Vec3 center = Vec3::Zero();
-  double radius = 0.0;
-};
-
 /// A segment swept by a sphere of constant radius (the shapes of moving actors).
 struct Capsule {
   Vec3 a = Vec3::Zero();
