@@ -13,4 +13,7 @@ struct GlobalOptions {
   std::filesystem::path config_dir;  ///< folder of the YAML configuration (vehicle.yaml, ...)
 };
 
+void addScenariosCommand(CLI::App& app, const GlobalOptions& options);
+void addSimCommand(CLI::App& app, const GlobalOptions& options);
+
 }  // namespace slopenav::app

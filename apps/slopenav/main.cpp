@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
   app.add_option("--config", options.config_dir, "folder of the YAML configuration")
       ->check(CLI::ExistingDirectory);
 
+  slopenav::app::addScenariosCommand(app, options);
+  slopenav::app::addSimCommand(app, options);
+
   CLI::App* bench = app.add_subcommand("bench", "benchmarks of the hot paths, JSON on stdout");
   bench->require_subcommand(1);
   // Each subcommand registers itself here (one line per command, defined in its own file).

@@ -1,6 +1,7 @@
 #include "slopenav/common/pose.hpp"
 #include "slopenav/common/types.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slopenav {
@@ -34,6 +35,17 @@ Mat3 skew(const Vec3& a) {
 
 Pose interpolate(const Pose& a, const Pose& b, double s) {
   return {a.position + s * (b.position - a.position), a.orientation.slerp(s, b.orientation)};
+}
+
+Pose poseAt(const std::vector<StampedPose>& trajectory, TimeNs t) {
+  if (trajectory.empty()) return {};
+  if (t <= trajectory.front().stamp) return trajectory.front().pose;
+  if (t >= trajectory.back().stamp) return trajectory.back().pose;
+  const auto after = std::upper_bound(trajectory.begin(), trajectory.end(), t,
+                                      [](TimeNs time, const StampedPose& sample) { return time < sample.stamp; });
+  const auto before = after - 1;
+  const double s = static_cast<double>(t - before->stamp) / static_cast<double>(after->stamp - before->stamp);
+  return interpolate(before->pose, after->pose, s);
 }
 
 }  // namespace slopenav

@@ -1,6 +1,8 @@
 #pragma once
 // Rigid transforms.
 
+#include <vector>
+
 #include "slopenav/common/time.hpp"
 #include "slopenav/common/types.hpp"
 
@@ -29,5 +31,9 @@ struct StampedPose {
 
 /// Linear interpolation of position and spherical interpolation of orientation; `s` in [0, 1].
 Pose interpolate(const Pose& a, const Pose& b, double s);
+
+/// The pose at time t of a trajectory sorted by stamp, interpolated between the samples around
+/// t and clamped to the ends; identity when empty.
+Pose poseAt(const std::vector<StampedPose>& trajectory, TimeNs t);
 
 }  // namespace slopenav

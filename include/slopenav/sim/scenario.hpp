@@ -1,0 +1,42 @@
+#pragma once
+// A built-in or user scenario: a world, the drone's start, a pilot script and inspection
+// targets, read from one YAML file (config/scenarios/<name>.yaml). The whole file is validated:
+// every section goes to its owner (world, actors and route to the world module, the pilot
+// script to the vehicle module) and any key nobody reads is an error.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "slopenav/vehicle/pilot_script.hpp"
+#include "slopenav/world/scenario_world.hpp"
+
+namespace slopenav::sim {
+
+struct Scenario {
+  std::string name;         ///< the file's stem, e.g. "narrow"
+  std::string description;  ///< one line
+  double duration_s = 120.0;
+  /// The user-defined obstacle avoidance distance d_0 (= r_occ) this scenario flies with.
+  double avoidance_distance_m = 0.3;
+  world::ScenarioWorldSpec world;  ///< seed, world spec, actors, start, route
+  std::vector<Vec3> targets;       ///< inspection targets, world frame
+  vehicle::PilotScript pilot;
+
+  static Scenario load(const std::filesystem::path& file);
+};
+
+struct ScenarioListing {
+  std::string name;
+  std::string description;
+  std::filesystem::path file;
+};
+
+/// The scenarios of a folder (its *.yaml files), sorted by name.
+std::vector<ScenarioListing> listScenarios(const std::filesystem::path& folder);
+
+/// A scenario given by name (looked up in <config_dir>/scenarios) or by path to a YAML file.
+/// Throws ConfigError listing the known names when there is no such scenario.
+std::filesystem::path resolveScenario(const std::string& name_or_path, const std::filesystem::path& config_dir);
+
+}  // namespace slopenav::sim

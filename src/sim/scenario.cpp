@@ -1,0 +1,51 @@
+#include "slopenav/sim/scenario.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace slopenav::sim {
+
+Scenario Scenario::load(const std::filesystem::path& file) {
+  const ConfigNode root = ConfigNode::loadFile(file);
+  Scenario s;
+  s.name = file.stem().string();
+  root.require("description");
+  root.read("description", s.description);
+  root.read("duration_s", s.duration_s, Range{0.0, 3600.0, true, false});
+  root.read("avoidance_distance_m", s.avoidance_distance_m, Range{0.0, 5.0, true, false});
+  s.world = world::readScenarioWorld(root);
+  root.read("targets", s.targets, Range::closed(-1e4, 1e4));
+  root.require("pilot");
+  s.pilot = vehicle::PilotScript::fromYaml(root.child("pilot"));
+  root.finish();
+  return s;
+}
+
+std::vector<ScenarioListing> listScenarios(const std::filesystem::path& folder) {
+  std::vector<ScenarioListing> out;
+  if (!std::filesystem::is_directory(folder)) return out;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const ConfigNode root = ConfigNode::loadFile(entry.path());
+    ScenarioListing listing{entry.path().stem().string(), "", entry.path()};
+    root.read("description", listing.description);
+    out.push_back(std::move(listing));
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  return out;
+}
+
+std::filesystem::path resolveScenario(const std::string& name_or_path, const std::filesystem::path& config_dir) {
+  const std::filesystem::path as_path(name_or_path);
+  if (as_path.extension() == ".yaml" && std::filesystem::exists(as_path)) return as_path;
+  const std::filesystem::path builtin = config_dir / "scenarios" / (name_or_path + ".yaml");
+  if (std::filesystem::exists(builtin)) return builtin;
+  std::vector<std::string> names;
+  for (const auto& s : listScenarios(config_dir / "scenarios")) names.push_back(s.name);
+  throw ConfigError(fmt::format("no scenario '{}' (built-in: {}; or give the path of a scenario .yaml file)",
+                                name_or_path, fmt::join(names, ", ")));
+}
+
+}  // namespace slopenav::sim

@@ -1,0 +1,3 @@
+slopenav_test(test_sim
+  SOURCES test_scenario.cpp test_simulator.cpp test_recording.cpp
+  DEPS slopenav::sim)

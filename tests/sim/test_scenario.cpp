@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "sim_fixture.hpp"
+#include "slopenav/sim/scenario.hpp"
+
+using namespace slopenav;
+using namespace slopenav::sim;
+
+TEST(Scenario, EveryBuiltInScenarioLoadsCompletely) {
+  const auto listed = listScenarios(fixture::configDir() / "scenarios");
+  std::set<std::string> names;
+  for (const auto& s : listed) {
+    SCOPED_TRACE(s.name);
+    const Scenario scenario = Scenario::load(s.file);  // throws on any unread key
+    names.insert(scenario.name);
+    EXPECT_FALSE(scenario.description.empty());
+    EXPECT_EQ(scenario.description, s.description);
+    EXPECT_GT(scenario.duration_s, 0.0);
+    EXPECT_FALSE(scenario.pilot.waypoints.empty());
+  }
+  for (const char* required : {"narrow", "dynamic", "field-nd3", "field-nd6", "field-yiu-hing", "field-bnd1",
+                               "field-bnd2", "field-nd11", "mavic-bench"}) {
+    EXPECT_TRUE(names.contains(required)) << required;
+  }
+}
+
+TEST(Scenario, AnUnknownKeyAnywhereIsAnError) {
+  const std::string base = fixture::kRopeScenario;
+  EXPECT_NO_THROW(fixture::scenarioFromText("sim_test_ok", base));
+  for (const std::string& extra : {std::string("avoidance_distanse_m: 0.3\n"), std::string("pilot_mode: x\n")}) {
+    try {
+      fixture::scenarioFromText("sim_test_bad", base + extra);
+      FAIL() << "accepted " << extra;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("sim_test_bad.yaml"), std::string::npos) << e.what();
+    }
+  }
+  std::string typo = base;
+  typo.replace(typo.find("hold_s"), 6, "hold_t");
+  EXPECT_THROW(fixture::scenarioFromText("sim_test_bad", typo), ConfigError);
+}
+
+TEST(Scenario, ResolvesNamesAndPathsAndListsKnownNames) {
+  EXPECT_EQ(resolveScenario("narrow", fixture::configDir()).filename(), "narrow.yaml");
+  const auto file = fixture::configDir() / "scenarios" / "dynamic.yaml";
+  EXPECT_EQ(resolveScenario(file.string(), fixture::configDir()), file);
+  try {
+    resolveScenario("narow", fixture::configDir());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("narrow"), std::string::npos) << e.what();
+  }
+}

@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "sim_fixture.hpp"
+#include "slopenav/sim/unassisted_flight.hpp"
+
+using namespace slopenav;
+using namespace slopenav::sim;
+
+namespace {
+
+const SimulatorConfig& config() {
+  static const SimulatorConfig c = SimulatorConfig::load(fixture::configDir());
+  return c;
+}
+
+// Steps with the current command for `seconds`, counting what the sensors produced.
+struct Counts {
+  int imu = 0, lidar = 0, joystick = 0;
+  std::size_t lidar_points = 0;
+};
+Counts run(Simulator& sim, double seconds) {
+  Counts c;
+  const TimeNs end = sim.now() + fromSeconds(seconds);
+  while (sim.now() < end) {
+    sim.step();
+    const SensorOutputs out = sim.takeOutputs();
+    c.imu += out.imu.has_value();
+    c.joystick += out.joystick.has_value();
+    if (out.lidar) {
+      ++c.lidar;
+      c.lidar_points += out.lidar->points.size();
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(Simulator, SensorRatesAreThoseOfTheRealDrone) {
+  Simulator sim(fixture::scenarioFromText("sim_rates", fixture::kRopeScenario), config(), 1);
+  const Counts c = run(sim, 2.0);
+  EXPECT_EQ(c.imu, 400);       // 200 Hz
+  EXPECT_EQ(c.lidar, 60);      // 30 Hz
+  EXPECT_EQ(c.joystick, 20);   // 10 Hz
+  // 200,000 points per second, invalid returns included.
+  EXPECT_NEAR(static_cast<double>(c.lidar_points), 400000.0, 400000.0 * 0.002);
+}
+
+TEST(Simulator, HoversInPlaceAtTheHoverThrottle) {
+  Simulator sim(fixture::scenarioFromText("sim_hover", fixture::kRopeScenario), config(), 1);
+  const Vec3 start = sim.truthState().position;
+  run(sim, 5.0);
+  EXPECT_LT((sim.truthState().position - start).norm(), 0.05);
+  EXPECT_TRUE(sim.contacts().empty());
+  EXPECT_NEAR(sim.proximity().centre_distance, 1.5, 0.05);  // the ground below
+}
+
+TEST(Simulator, FramesArePublishedAfterTheirEndWithTheirTimeBase) {
+  Simulator sim(fixture::scenarioFromText("sim_frames", fixture::kRopeScenario), config(), 1);
+  const TimeNs period = sim.lidar().framePeriod();
+  const auto& pattern = sim.lidar().pattern();
+  for (int i = 0; i < 5;) {
+    sim.step();
+    if (auto frame = sim.takeOutputs().lidar) {
+      // Frame i covers [i T, (i + 1) T); its time base is its first firing.
+      const TimeNs begin = i * period, end = begin + period;
+      EXPECT_EQ(frame->timebase_ns, pattern.firingTime(pattern.firstFiringAtOrAfter(begin)));
+      EXPECT_GE(sim.now(), end);
+      EXPECT_LT(sim.now(), end + sim.physicsPeriod());
+      EXPECT_LT(frame->timebase_ns + frame->points.back().offset_time_ns, end);
+      ++i;
+    }
+  }
+}
+
+TEST(Simulator, SameSeedSameBytesOtherSeedOtherNoise) {
+  const Scenario scenario = fixture::scenarioFromText("sim_det", fixture::kRopeScenario);
+  auto record = [&](std::uint64_t seed) {
+    Simulator sim(scenario, config(), seed);
+    std::vector<msgs::LidarPoint> points;
+    std::vector<double> imu;
+    sim::flyUnassisted(sim, fromSeconds(1.0), 100.0, [&](const Simulator&, const SensorOutputs& out) {
+      if (out.lidar) points.insert(points.end(), out.lidar->points.begin(), out.lidar->points.end());
+      if (out.imu) imu.push_back(out.imu->linear_acceleration.z());
+    });
+    return std::make_pair(points, imu);
+  };
+  const auto a = record(7), b = record(7), c = record(8);
+  ASSERT_EQ(a.first.size(), b.first.size());
+  EXPECT_EQ(0, std::memcmp(a.first.data(), b.first.data(), a.first.size() * sizeof(msgs::LidarPoint)));
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_NE(a.second, c.second);
+}
+
+TEST(Simulator, FlyingIntoAThinRopeIsAContactWithTheRope) {
+  std::string yaml = fixture::kRopeScenario;
+  // The pilot pushes forward, through the rope 3 m ahead.
+  yaml += "  segments:\n    - {start_s: 1, duration_s: 6, forward: 0.6, left: 0, up: 0, yaw: 0}\n";
+  Simulator sim(fixture::scenarioFromText("sim_rope", yaml), config(), 1);
+  sim::flyUnassisted(sim, fromSeconds(8.0), 100.0, {});
+  ASSERT_FALSE(sim.contacts().empty());
+  const Contact& c = sim.contacts().front();
+  EXPECT_EQ(c.kind, world::ObjectKind::WireRope);
+  // The first contact happens when the body's front reaches the rope, not its centre.
+  EXPECT_GT(c.drone_position.x(), 3.0 - 0.35);
+  EXPECT_LT(c.drone_position.x(), 3.0);
+  EXPECT_NEAR(c.point.x(), 3.0, 0.02);
+}
