@@ -1,0 +1,37 @@
+#pragma once
+// The backend part of `slopenav bench plan`: the MPC's QPs of a simulated approach to an obstacle
+// (a drone pushed by the pilot through a small forest towards a barrier, the corridor rebuilt at
+// 10 Hz, the MPC at 100 Hz with gusts), recorded, then replayed through
+//   - our solver, persistent and warm-started (as the controller runs it),
+//   - our solver rebuilt and cold-started every tick (what the released code does with OSQP),
+//   - Ipopt (the independent peer and oracle), on every `oracle_every`-th QP.
+
+#include <cstdint>
+
+#include <nlohmann/json.hpp>
+
+#include "slopenav/control/mpc_controller.hpp"
+
+namespace slopenav::bench {
+
+struct QpBenchOptions {
+  std::uint64_t seed = 1;
+  int ticks = 800;              ///< 100 Hz MPC ticks of the approach (8 s)
+  int replays = 3;              ///< each tick's time is the median over this many replays
+  int oracle_every = 10;        ///< Ipopt solves every this many ticks' QP
+  int trees = 60;               ///< trunks scattered in front of the barrier
+  int foliage_points = 3000;    ///< scattered foliage points, with a lane left free
+  double barrier_distance_m = 9.0;  ///< the barrier (a wall of points) across the flight direction
+  double pilot_speed_mps = 2.0;     ///< reference speed v_r
+};
+
+/// Fields: qp_ms_median, qp_ms_p99, qp_ms_mean, qp_iterations_median, qp_iterations_p99,
+/// qp_iterations_max, qp_solved_fraction, qp_polished_fraction, qp_oracle_max_rel_obj_err,
+/// qp_oracle_max_violation, qp_max_violation, ipopt_ms_median, qp_speedup_vs_ipopt,
+/// qp_ms_median_rebuilt, qp_iterations_median_rebuilt, qp_iterations_p99_rebuilt,
+/// warm_start_speedup, mpc_track_ms_median,
+/// mpc_track_ms_p99, corridor_faces_median, corridor_faces_max, corridor_updates, fallbacks,
+/// min_obstacle_distance_m, ticks, variables, rows.
+nlohmann::json benchQp(const control::ControllerConfig& config, const QpBenchOptions& options);
+
+}  // namespace slopenav::bench

@@ -1,0 +1,268 @@
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <set>
+#include <string>
+#include <limits>
+
+#include "control_fixtures.hpp"
+#include "slopenav/control/braking_profile.hpp"
+#include "slopenav/control/mpc_controller.hpp"
+#include "slopenav/common/rng.hpp"
+
+namespace slopenav::control {
+namespace {
+
+using testing::boxCorridor;
+using testing::LaggedVehicle;
+using testing::odometryOf;
+using testing::straightPath;
+
+constexpr double kTick = 0.01;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// --- The closed-form brake --------------------------------------------------------------------
+
+TEST(BrakingProfile, StopsExactlyWithinTheLimits) {
+  const MpcLimits limits;
+  Rng rng(2);
+  for (int trial = 0; trial < 300; ++trial) {
+    KinematicState start;
+    start.position = Vec3(rng.normal(), rng.normal(), rng.normal());
+    start.velocity = Vec3(rng.uniform(-8, 8), rng.uniform(-8, 8), rng.uniform(-8, 8));
+    start.acceleration = Vec3(rng.uniform(-10, 10), rng.uniform(-10, 10),
+                              rng.uniform(limits.acceleration_z_min, limits.acceleration_z_max));
+    const BrakingProfile profile(start, limits);
+    const double T = profile.duration();
+    const KinematicState end = profile.stateAt(T);
+    const KinematicState later = profile.stateAt(T + 1.0);
+    EXPECT_LT(end.velocity.norm(), 1e-9) << "trial " << trial;
+    EXPECT_LT(end.acceleration.norm(), 1e-9) << "trial " << trial;
+    EXPECT_EQ(later.velocity, Vec3::Zero());  // at rest it holds exactly
+    EXPECT_LT((later.position - end.position).norm(), 1e-12);
+    for (double t = 0.0; t <= T; t += T / 200.0) {
+      const KinematicState s = profile.stateAt(t);
+      const Vec3 j = profile.jerkAt(t);
+      for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_LE(std::abs(j[axis]), limits.jerk[axis] + 1e-9);
+        EXPECT_LE(s.acceleration[axis], limits.accelerationMax(axis) + 1e-9);
+        EXPECT_GE(s.acceleration[axis], limits.accelerationMin(axis) - 1e-9);
+      }
+    }
+  }
+}
+
+TEST(BrakingProfile, MatchesTheAnalyticTrapezoidalStop) {
+  // From 4 m/s at rest acceleration with |a| <= 10, |j| <= 100: 0.1 s ramp, 0.3 s hold, 0.1 s
+  // ramp; a symmetric trapezoid, so the distance is v0 T / 2 = 1 m.
+  KinematicState start;
+  start.velocity = Vec3(4, 0, 0);
+  const BrakingProfile profile(start, MpcLimits{});
+  EXPECT_NEAR(profile.duration(), 0.5, 1e-12);
+  EXPECT_NEAR(profile.stateAt(0.5).position.x(), 1.0, 1e-12);
+  EXPECT_NEAR(profile.stateAt(0.25).acceleration.x(), -10.0, 1e-12);
+}
+
+TEST(BrakingProfile, BringsAnOutOfLimitAccelerationBackAndStops) {
+  KinematicState start;
+  start.acceleration = Vec3(15, 0, -9.0);
+  const BrakingProfile profile(start, MpcLimits{});
+  const KinematicState end = profile.stateAt(profile.duration());
+  EXPECT_LT(end.velocity.norm(), 1e-9);
+  EXPECT_LT(end.acceleration.norm(), 1e-9);
+}
+
+// --- Every fallback cause ---------------------------------------------------------------------
+
+// One fallback scenario: what the controller is asked each tick, given the tick's time and the
+// vehicle state.
+using Call = std::function<const Command&(MpcController&, const KinematicState&, TimeNs)>;
+
+struct Outcome {
+  FallbackCause cause = FallbackCause::None;
+  CommandMode mode = CommandMode::Tracking;
+  double final_speed = 0.0;
+  double peak_speed = 0.0;
+  bool bounded = true;
+};
+
+// Flies 3 s of fallback from 3 m/s with a lagged double integrator, after 1 s of normal tracking
+// that leaves a valid corridor behind.
+Outcome flyFallback(const ControllerConfig& config, const Call& call) {
+  MpcController mpc(config);
+  LaggedVehicle vehicle;
+  vehicle.state.position = Vec3(0, 0, 1);
+  const auto corridor_at = [](TimeNs now) { return boxCorridor(Vec3(-20, -5, 0), Vec3(20, 5, 3), now); };
+  // Track first so that a last valid corridor exists, speeding up to about 3 m/s.
+  for (int tick = 0; tick < 200; ++tick) {
+    const TimeNs now = fromSeconds(tick * kTick);
+    const Command& cmd = mpc.track(odometryOf(vehicle.state, now),
+                                   straightPath(Vec3(0, 0, 1), Vec3(40, 0, 1), 3.0, now), corridor_at(now), now);
+    EXPECT_EQ(cmd.mode, CommandMode::Tracking);
+    vehicle.step(cmd.acceleration_setpoint, kTick);
+  }
+  Outcome out;
+  for (int tick = 200; tick < 500; ++tick) {
+    const TimeNs now = fromSeconds(tick * kTick);
+    const Command& cmd = call(mpc, vehicle.state, now);
+    if (tick == 200) {
+      out.cause = cmd.cause;
+      out.mode = cmd.mode;
+    }
+    out.bounded = out.bounded && testing::commandIsBounded(cmd, config.flatness);
+    vehicle.step(cmd.acceleration_setpoint, kTick);
+    out.peak_speed = std::max(out.peak_speed, vehicle.state.velocity.norm());
+  }
+  out.final_speed = vehicle.state.velocity.norm();
+  return out;
+}
+
+void expectBrakes(const Outcome& o, FallbackCause cause, CommandMode mode) {
+  EXPECT_EQ(o.cause, cause) << toString(o.cause);
+  EXPECT_EQ(o.mode, mode) << toString(o.mode);
+  EXPECT_TRUE(o.bounded);
+  EXPECT_LT(o.peak_speed, 3.3);   // it never speeds up
+  EXPECT_LT(o.final_speed, 0.02);  // and comes to a stop
+}
+
+const msgs::ReferencePath kPath = straightPath(Vec3(0, 0, 1), Vec3(40, 0, 1), 3.0);
+
+msgs::ReferencePath pathAt(TimeNs now) {
+  auto p = kPath;
+  p.stamp = now;
+  return p;
+}
+
+msgs::Corridor corridorAt(TimeNs now) { return boxCorridor(Vec3(-20, -5, 0), Vec3(20, 5, 3), now); }
+
+TEST(Fallbacks, StaleOdometryBrakesInTheLastValidCorridor) {
+  const ControllerConfig config;
+  const Outcome o = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+    // The estimate is fresh enough to brake from, but 0.1 s old: beyond the 0.05 s timeout.
+    return mpc.track(odometryOf(s, now - fromSeconds(0.1)), pathAt(now), corridorAt(now), now);
+  });
+  expectBrakes(o, FallbackCause::StaleOdometry, CommandMode::BrakeInCorridor);
+}
+
+TEST(Fallbacks, StalePathOrCorridorBrakes) {
+  const ControllerConfig config;
+  const Outcome path = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+    return mpc.track(odometryOf(s, now), pathAt(now - fromSeconds(0.5)), corridorAt(now), now);
+  });
+  expectBrakes(path, FallbackCause::StalePlan, CommandMode::BrakeInCorridor);
+  const Outcome corridor = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+    return mpc.track(odometryOf(s, now), pathAt(now), corridorAt(now - fromSeconds(0.5)), now);
+  });
+  expectBrakes(corridor, FallbackCause::StalePlan, CommandMode::BrakeInCorridor);
+}
+
+TEST(Fallbacks, CorridorFailureBrakesInTheLastValidCorridor) {
+  const ControllerConfig config;
+  const Outcome empty = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+    msgs::Corridor none;
+    none.stamp = now;
+    return mpc.track(odometryOf(s, now), pathAt(now), none, now);
+  });
+  expectBrakes(empty, FallbackCause::CorridorFailure, CommandMode::BrakeInCorridor);
+  const Outcome nan_face = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+    auto c = corridorAt(now);
+    c.faces[2].offset = kNaN;
+    return mpc.track(odometryOf(s, now), pathAt(now), c, now);
+  });
+  expectBrakes(nan_face, FallbackCause::CorridorFailure, CommandMode::BrakeInCorridor);
+}
+
+TEST(Fallbacks, InvalidPathBrakes) {
+  const ControllerConfig config;
+  const Outcome o = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+    auto p = pathAt(now);
+    p.points[1].y() = kNaN;
+    return mpc.track(odometryOf(s, now), p, corridorAt(now), now);
+  });
+  expectBrakes(o, FallbackCause::InvalidPath, CommandMode::BrakeInCorridor);
+  const Outcome negative = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+    auto p = pathAt(now);
+    p.reference_speed = -1.0;
+    return mpc.track(odometryOf(s, now), p, corridorAt(now), now);
+  });
+  expectBrakes(negative, FallbackCause::InvalidPath, CommandMode::BrakeInCorridor);
+}
+
+TEST(Fallbacks, CallerDetectedCausesBrakeInTheGivenCorridor) {
+  const ControllerConfig config;
+  for (FallbackCause cause : {FallbackCause::StaleMap, FallbackCause::InvalidJoystick, FallbackCause::CorridorFailure}) {
+    const Outcome o = flyFallback(config, [cause](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+      return mpc.brake(odometryOf(s, now), mpc.lastValidCorridor(), cause, now);
+    });
+    expectBrakes(o, cause, CommandMode::BrakeInCorridor);
+  }
+}
+
+TEST(Fallbacks, WithoutACorridorTheJerkLimitedBrakeStops) {
+  const ControllerConfig config;
+  const Outcome o = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+    return mpc.brake(odometryOf(s, now), nullptr, FallbackCause::CorridorFailure, now);
+  });
+  expectBrakes(o, FallbackCause::CorridorFailure, CommandMode::BrakeJerkLimited);
+}
+
+TEST(Fallbacks, InfeasibleQpBrakes) {
+  // A corridor with no inside (x <= -1 and x >= 1): infeasible even when relaxed. The older valid
+  // corridor differs, so the brake holds inside that one.
+  const ControllerConfig config;
+  const Outcome o = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+    msgs::Corridor c = corridorAt(now);
+    c.faces.push_back({Vec3(1, 0, 0), -1.0});
+    c.faces.push_back({Vec3(-1, 0, 0), -1.0});
+    return mpc.track(odometryOf(s, now), pathAt(now), c, now);
+  });
+  expectBrakes(o, FallbackCause::QpInfeasible, CommandMode::BrakeInCorridor);
+}
+
+TEST(Fallbacks, UnsolvedQpBrakes) {
+  // An iteration budget far too small to converge, and no polish to finish early: the QP is
+  // reported unsolved, and the brake (whose QP the same budget cannot solve either) falls through
+  // to the jerk-limited stop.
+  ControllerConfig config;
+  config.mpc.solver.polish = false;
+  config.mpc.solver.max_iterations = 1;
+  config.mpc.solver.check_interval = 1;
+  config.mpc.solver.adaptive_rho_interval = 1;
+  MpcController mpc(config);
+  KinematicState s;
+  s.velocity = Vec3(2, 0, 0);
+  const Command& cmd = mpc.track(odometryOf(s, 0), pathAt(0), corridorAt(0), 0);
+  EXPECT_EQ(cmd.cause, FallbackCause::QpNotSolved);
+  EXPECT_EQ(cmd.mode, CommandMode::BrakeJerkLimited);
+  EXPECT_TRUE(testing::commandIsBounded(cmd, config.flatness));
+  EXPECT_LT(cmd.acceleration_setpoint.x(), 0.0);  // braking
+}
+
+TEST(Fallbacks, InvalidOdometryLevelsTheAttitude) {
+  const ControllerConfig config;
+  MpcController mpc(config);
+  KinematicState s;
+  s.velocity = Vec3(kNaN, 0, 0);
+  msgs::Odometry odom = odometryOf(s, 0);
+  odom.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitX()));  // rolled 0.3 rad left
+  const Command& cmd = mpc.track(odom, pathAt(0), corridorAt(0), 0);
+  EXPECT_EQ(cmd.cause, FallbackCause::InvalidOdometry);
+  EXPECT_EQ(cmd.mode, CommandMode::LevelHover);
+  EXPECT_DOUBLE_EQ(cmd.output.throttle, config.flatness.hover_throttle);
+  EXPECT_LT(cmd.output.body_rate.x(), 0.0);  // rolls back right
+  EXPECT_NEAR(cmd.output.body_rate.y(), 0.0, 1e-12);
+  odom.orientation.coeffs().setConstant(kNaN);
+  const Command& blind = mpc.track(odom, pathAt(0), corridorAt(0), 0);
+  EXPECT_EQ(blind.output.body_rate, Vec3::Zero());
+  EXPECT_TRUE(testing::commandIsBounded(blind, config.flatness));
+}
+
+TEST(Fallbacks, CauseNamesAreDistinct) {
+  std::set<std::string> names;
+  for (int c = 0; c < kFallbackCauseCount; ++c) names.insert(toString(static_cast<FallbackCause>(c)));
+  EXPECT_EQ(names.size(), static_cast<std::size_t>(kFallbackCauseCount));
+  EXPECT_EQ(names.count("unknown"), 0u);
+}
+
+}  // namespace
+}  // namespace slopenav::control
