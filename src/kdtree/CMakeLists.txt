@@ -1,0 +1,3 @@
+slopenav_module(kdtree
+  SOURCES incremental_kdtree.cpp
+  DEPS slopenav::common)
