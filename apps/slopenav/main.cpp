@@ -6,6 +6,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "bench_map.hpp"
 #include "bench_sim.hpp"
 #include "commands.hpp"
 #include "slopenav/common/config.hpp"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "benchmarks of the hot paths, JSON on stdout");
   bench->require_subcommand(1);
   // Each subcommand registers itself here (one line per command, defined in its own file).
+  slopenav::bench::addBenchMapCommand(*bench);
   slopenav::bench::addBenchSimCommand(*bench);
   (void)bench;
 

@@ -1,0 +1,134 @@
+#include "map_benchmark.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <spdlog/spdlog.h>
+
+#include "slopenav/common/stats.hpp"
+#include "slopenav/common/stopwatch.hpp"
+#include "slopenav/mapping/occupancy_map.hpp"
+
+namespace slopenav::bench {
+
+namespace {
+
+double ratio(double part, double whole) { return whole > 0.0 ? part / whole : 0.0; }
+
+// Endpoints OctoMap clears up to maxrange without a hit.
+constexpr double kBeyondRange = 1.0;
+
+struct OctomapRun {
+  std::vector<double> update_ms;
+  std::size_t rays = 0;
+};
+
+OctomapRun runOctomap(const std::vector<msgs::RegisteredFrame>& frames,
+                      const std::vector<std::vector<Vec3>>& infinite_endpoints, const mapping::MapConfig& config) {
+  octomap::OcTree tree(config.resolution);
+  const mapping::ProbabilityConfig& p = config.probability;
+  tree.setProbHit(p.p_hit);
+  tree.setProbMiss(p.p_miss);
+  tree.setClampingThresMin(p.p_min);
+  tree.setClampingThresMax(p.p_max);
+  tree.setOccupancyThres(p.p_occ);
+  OctomapRun run;
+  octomap::Pointcloud cloud;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const msgs::RegisteredFrame& f = frames[k];
+    cloud.clear();
+    cloud.reserve(f.points.size() + infinite_endpoints[k].size());
+    for (const auto& pt : f.points) cloud.push_back(pt.position.x(), pt.position.y(), pt.position.z());
+    for (const Vec3& e : infinite_endpoints[k]) cloud.push_back(static_cast<float>(e.x()), static_cast<float>(e.y()), static_cast<float>(e.z()));
+    run.rays += cloud.size();
+    const Vec3& o = f.sensor_trajectory.back().pose.position;
+    const octomap::point3d origin(static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z()));
+    const Stopwatch sw;
+    tree.insertPointCloud(cloud, origin, config.rays.range_max, false, false);
+    run.update_ms.push_back(sw.elapsedMs());
+    if ((k + 1) % 30 == 0) spdlog::info("octomap: frame {} / {}", k + 1, frames.size());
+  }
+  return run;
+}
+
+}  // namespace
+
+nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames, const mapping::MapConfig& config,
+                               const msgs::Mid360Pattern& pattern, const MapBenchmarkOptions& options) {
+  mapping::OccupancyMap map(config);
+  std::vector<double> update_ms;
+  mapping::FrameTimes sum;
+  double points = 0.0, valid = 0.0, infinite = 0.0, blind = 0.0, cells = 0.0, changes = 0.0;
+  std::vector<std::vector<Vec3>> infinite_endpoints;
+  for (const msgs::RegisteredFrame& f : frames) {
+    const mapping::FrameStats s = map.insertFrame(f, pattern);
+    update_ms.push_back(s.time.total_ms);
+    sum.sliding_ms += s.time.sliding_ms;
+    sum.ray_casting_ms += s.time.ray_casting_ms;
+    sum.infinite_points_ms += s.time.infinite_points_ms;
+    sum.inflation_ms += s.time.inflation_ms;
+    sum.frontiers_ms += s.time.frontiers_ms;
+    sum.total_ms += s.time.total_ms;
+    points += static_cast<double>(s.points_received + s.invalid_received);
+    valid += static_cast<double>(s.points_received);
+    infinite += static_cast<double>(s.infinite_points);
+    blind += static_cast<double>(s.blind_points);
+    cells += static_cast<double>(s.cells_updated);
+    changes += static_cast<double>(s.state_changes);
+    auto& ends = infinite_endpoints.emplace_back();
+    for (const auto& ray : map.lastInfiniteRays()) {
+      ends.push_back(ray.origin + ray.direction * (config.rays.range_max + kBeyondRange));
+    }
+  }
+  const double n = std::max<double>(1.0, static_cast<double>(frames.size()));
+  const Summary ours = summarize(update_ms);
+  // The first second fills an empty map (every cell it sees changes state): reported apart.
+  std::vector<double> steady;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    if (frames[k].stamp >= frames.front().stamp + kNsPerSecond) steady.push_back(update_ms[k]);
+  }
+  const Summary ours_steady = summarize(steady);
+  const Vec3i& w = config.window.size_cells;
+  const double window_cells = static_cast<double>(w.x()) * w.y() * w.z();
+  nlohmann::json j;
+  j["source"] = options.source;
+  j["frames"] = frames.size();
+  j["points_per_frame"] = points / n;
+  j["valid_points_per_frame"] = valid / n;
+  j["infinite_points_per_frame"] = infinite / n;
+  j["blind_points_per_frame"] = blind / n;
+  j["cells_updated_per_frame"] = cells / n;
+  j["state_changes_per_frame"] = changes / n;
+  j["update_ms_median"] = ours.median;
+  j["update_ms_p99"] = ours.p99;
+  j["update_ms_max"] = ours.max;
+  j["update_ms_mean"] = ours.mean;
+  j["first_frame_ms"] = update_ms.empty() ? 0.0 : update_ms.front();
+  j["steady_frames"] = steady.size();
+  j["update_ms_median_after_first_second"] = ours_steady.median;
+  j["update_ms_p99_after_first_second"] = ours_steady.p99;
+  j["share_ray_casting"] = ratio(sum.ray_casting_ms, sum.total_ms);
+  j["share_infinite_points"] = ratio(sum.infinite_points_ms, sum.total_ms);
+  j["share_inflation"] = ratio(sum.inflation_ms, sum.total_ms);
+  j["share_frontiers"] = ratio(sum.frontiers_ms, sum.total_ms);
+  j["share_sliding"] = ratio(sum.sliding_ms, sum.total_ms);
+  j["bytes_per_cell"] = map.bytesPerCell();
+  j["window_cells"] = {w.x(), w.y(), w.z()};
+  j["window_memory_mb"] = window_cells * static_cast<double>(map.bytesPerCell()) / (1024.0 * 1024.0);
+  j["resolution_m"] = config.resolution;
+  j["range_max_m"] = config.rays.range_max;
+  j["r_occ_m"] = config.inflation.r_occ;
+  j["r_unk_m"] = config.inflation.r_unk;
+  if (options.run_octomap) {
+    const OctomapRun peer = runOctomap(frames, infinite_endpoints, config);
+    const Summary theirs = summarize(peer.update_ms);
+    j["octomap_rays_per_frame"] = static_cast<double>(peer.rays) / n;
+    j["octomap_update_ms_median"] = theirs.median;
+    j["octomap_update_ms_p99"] = theirs.p99;
+    j["speedup_vs_octomap"] = ratio(theirs.median, ours.median);
+  }
+  j["target_speedup_vs_octomap"] = 50.0;
+  j["target_update_ms_p99"] = 5.0;
+  return j;
+}
+
+}  // namespace slopenav::bench

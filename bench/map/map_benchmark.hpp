@@ -1,0 +1,29 @@
+#pragma once
+// `slopenav bench map`: our map and OctoMap on the same frames, in the same run.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "slopenav/mapping/map_config.hpp"
+#include "slopenav/msgs/mid360_pattern.hpp"
+#include "slopenav/msgs/registered_frame.hpp"
+
+namespace slopenav::bench {
+
+struct MapBenchmarkOptions {
+  std::string source = "synthetic";  ///< where the frames come from, copied into the JSON
+  bool run_octomap = true;
+};
+
+/// Inserts every frame into an OccupancyMap, then into an OctoMap OcTree at the same
+/// resolution, probabilities and ray range. OctoMap gets, per frame, the frame's valid points
+/// and, as points 1 m beyond range_max along their beams, the invalid returns our map took as
+/// infinite points (so that both clear the same beams up to the range), with the sensor
+/// position at the frame's end as origin (insertPointCloud takes one origin), maxrange =
+/// range_max, no discretisation, inner nodes updated (lazy_eval off).
+nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames, const mapping::MapConfig& config,
+                               const msgs::Mid360Pattern& pattern, const MapBenchmarkOptions& options = {});
+
+}  // namespace slopenav::bench

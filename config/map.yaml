@@ -1,0 +1,39 @@
+# Robocentric occupancy map (mapping module). Lengths in metres, probabilities in (0, 1).
+# Every key is optional; the values below are the defaults (the field configuration of the
+# paper's released code, and the paper's 1 m blind distance of the Mid-360).
+
+resolution: 0.1               # cell side, m; [0.01, 1]
+
+window:
+  # Cells per axis (x, y, z), each a power of two in [4, 4096]; at most 2^28 cells in total.
+  # 256 x 256 x 128 at 0.1 m = 25.6 x 25.6 x 12.8 m around the sensor, 8 bytes per cell = 64 MiB.
+  size_cells: [256, 256, 128]
+  # The window follows the sensor by the excess over this distance from its centre, per axis
+  # (one slab at a time in steady flight), m; [0, a quarter of the smallest side].
+  slide_threshold: 0.5
+
+probability:                  # log-odds Bayesian update
+  p_hit: 0.9                  # a point ends in the cell; (0.5, 0.9999]
+  p_miss: 0.4                 # a ray crosses the cell; [0.0001, 0.5)
+  p_min: 0.12                 # clamp, low end; [0.0001, 0.5), <= p_free
+  p_max: 0.95                 # clamp, high end; (0.5, 0.9999], >= p_occ
+  p_occ: 0.6                  # Occupied iff P >= p_occ; (0.5, 0.9999]
+  p_free: 0.4                 # Known Free iff P <= p_free (Unknown in between); [0.0001, 0.5)
+
+rays:
+  range_min: 0.2              # closer points are skipped (the drone itself), m; [0, 100]
+  range_max: 10.0             # farther points clear up to this range and never hit, m; (0, 1000]
+  sanity_distance: 1000.0     # farther points are absurd: skipped and counted, m; >= range_max
+
+inflation:
+  r_occ: 0.3                  # occupied inflation radius = avoidance distance (drone size), m; [0, 24 cells]
+  r_unk: 0.3                  # unknown inflation radius, m; [0, 24 cells]
+  unknown_inflation: true     # the paper's Unknown Grid Cells Inflation (false: occupied only)
+
+infinite_points:
+  enabled: true               # the paper's Infinite Points Ray Casting (false: invalid returns ignored)
+  blind_check_range: 1.0      # an Occupied cell this close along the beam makes it a blind point, m; [0, 10]
+  ray_length: 10.0            # free ray of an infinite point (= range_max), clipped at the window border, m; (0, 1000]
+
+frontiers:
+  enabled: true               # the paper's Incremental Frontiers Update (false: no frontier counters)

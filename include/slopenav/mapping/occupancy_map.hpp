@@ -1,0 +1,164 @@
+#pragma once
+// The robocentric occupancy map: ROG-Map's sliding probability map and incrementally inflated
+// map, with the paper's Unknown Grid Cells Inflation, Infinite Points Ray Casting and
+// Incremental Frontiers Update.
+//
+// One frame (insertFrame):
+//  1. the window follows the sensor (slab by slab; a jump out of the window resets the map);
+//  2. every valid point is cast from its own ray origin, the LiDAR position at its firing time,
+//     with an exact voxel traversal; each cell changes at most once per frame: a hit if any
+//     point of the frame ends in it, otherwise one miss if any ray crossed it;
+//  3. each invalid return's beam is recovered from the scan pattern; if the probability map
+//     (as updated by step 2) has an Occupied cell within blind_check_range along it, it is a
+//     near-range blind point and is discarded, otherwise it is an infinite point and is cast as
+//     a free ray, which updates only cells the frame has not updated yet;
+//  4. the state changes of the frame update N_occ / N_unk, then N_f.
+// Not thread-safe by itself: single-threaded stepping, or the SharedMap wrapper.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "slopenav/mapping/frame_stats.hpp"
+#include "slopenav/mapping/log_odds.hpp"
+#include "slopenav/mapping/map_config.hpp"
+#include "slopenav/mapping/map_query.hpp"
+#include "slopenav/mapping/ring_window.hpp"
+#include "slopenav/mapping/inflation_counters.hpp"
+#include "slopenav/msgs/mid360_pattern.hpp"
+#include "slopenav/msgs/registered_frame.hpp"
+
+namespace slopenav::mapping {
+
+/// The three counters of one cell.
+struct CellCounters {
+  std::uint16_t n_occ = 0;  ///< Occupied cells u with u - c in I_occ
+  std::uint16_t n_unk = 0;  ///< Unknown cells u with u - c in I_unk (0 with unknown inflation off)
+  std::uint8_t n_f = 0;     ///< Known Free cells among c and its 26 neighbours (0 with frontiers off)
+  bool operator==(const CellCounters&) const = default;
+};
+
+/// A beam taken as an infinite point in the last frame (world frame; unit direction).
+struct InfiniteRay {
+  Vec3 origin;
+  Vec3 direction;
+};
+
+class OccupancyMap final : public MapQuery {
+ public:
+  /// Coordinates beyond this (m) are absurd for a ray origin or a query.
+  static constexpr double kMaxCoordinate = 1e6;
+
+  /// An all-Unknown map whose window is centred on the world origin. The configuration must be
+  /// valid (as MapConfig::fromYaml leaves it); throws std::invalid_argument otherwise.
+  explicit OccupancyMap(const MapConfig& config = {});
+
+  const MapConfig& config() const { return config_; }
+  const LogOddsModel& model() const { return model_; }
+  const RingWindow& window() const { return window_; }
+  const InflationCounters& inflationCounters() const { return inflation_; }
+  /// Memory of the map per cell of the window (all layers): log-odds, frame stamp and N_f in one
+  /// 4-byte cell, the 16-bit inflation counters, and one byte per 64-cell brick (rounded up).
+  std::size_t bytesPerCell() const { return sizeof(Cell) + inflation_.bytesPerCell(); }
+
+  /// Fuses one registered frame; `pattern` recovers the beams of its invalid returns.
+  FrameStats insertFrame(const msgs::RegisteredFrame& frame, const msgs::Mid360Pattern& pattern);
+
+  /// Clears the map (every cell Unknown) and centres the window on `center`.
+  void reset(const Vec3& center);
+
+  // MapQuery.
+  double resolution() const override { return config_.resolution; }
+  Box windowBounds() const override { return window_.bounds(config_.resolution); }
+  bool inWindow(const Vec3i& idx) const override { return window_.contains(idx); }
+  Occupancy occupancy(const Vec3i& idx) const override;
+  Inflation inflation(const Vec3i& idx) const override;
+  bool isFrontier(const Vec3i& idx) const override;
+  /// Cells whose box overlaps `box`. With frontiers switched off, OccupiedAndFrontier answers
+  /// Occupied + every Unknown cell (never fewer obstacles than the frontiers would give).
+  /// Throws std::invalid_argument on a box with NaN bounds.
+  void collectObstacleCells(const Box& box, ObstacleCells which, std::vector<Vec3>& out) const override;
+  /// Throws std::invalid_argument on non-finite ends or ends beyond kMaxCoordinate. A cell
+  /// outside the window counts as Unknown Inflation.
+  std::optional<Vec3i> firstInflatedOnSegment(const Vec3& a, const Vec3& b) const override;
+  TimeNs lastUpdateStamp() const override { return last_update_stamp_; }
+
+  // Inspection (tests, diagnostics, the flight report).
+  /// Fused log-odds of a cell; 0 (the prior) outside the window.
+  LogOdds logOdds(const Vec3i& idx) const { return window_.contains(idx) ? cells_[window_.slotOf(idx)].log_odds : LogOdds{0}; }
+  /// Counters of a cell in the window; nullopt outside.
+  std::optional<CellCounters> countersOf(const Vec3i& idx) const;
+  /// Centres of the Occupied cells overlapping `box` (same conventions as collectObstacleCells).
+  void collectOccupiedCells(const Box& box, std::vector<Vec3>& out) const;
+  /// The invalid returns of the last frame that were cast as infinite points.
+  std::span<const InfiniteRay> lastInfiniteRays() const { return infinite_rays_; }
+
+ private:
+  // The probability layer of one cell. The frame stamp says whether the cell was already
+  // updated in the current frame (stamp == frame_stamp_): deduplication without a touched list
+  // to clear. N_f lives here too, beside the log-odds it is derived from.
+  struct Cell {
+    LogOdds log_odds = 0;
+    std::uint8_t stamp = 0;
+    std::uint8_t n_f = 0;
+  };
+  struct Ray {
+    Vec3 origin;
+    Vec3 end;
+  };
+  struct StateChange {
+    std::uint32_t slot;
+    Occupancy from;
+    Occupancy to;
+  };
+
+  // Sliding (map_sliding.cpp).
+  void followSensor(const Vec3& sensor_position, FrameStats& stats);
+  void slideOneSlab(int axis, int direction);
+
+  // One frame (occupancy_map.cpp).
+  void beginFrame();
+  void castValidPoints(const msgs::RegisteredFrame& frame, FrameStats& stats);
+  void castInvalidReturns(const msgs::RegisteredFrame& frame, const msgs::Mid360Pattern& pattern, FrameStats& stats);
+  bool occupiedAlong(Vec3 a, Vec3 b) const;
+  /// The first update of a cell in this frame (the caller checks the stamp).
+  void update(Cell& cell, std::uint32_t slot, bool hit, FrameStats& stats);
+  /// One miss for every cell of the (clipped) rays that this frame has not updated yet.
+  void castFreeRays(std::span<const Ray> rays, FrameStats& stats);
+  void collectRayCells(const Ray& ray, std::vector<std::uint32_t>& slots, FrameStats& stats) const;
+  void updateCounters(FrameStats& stats);
+  void updateFrontierCounts(const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta);
+
+  bool frontierAt(std::uint32_t slot, Occupancy state) const;
+  /// Appends the centres of the cells overlapping `box` for which keep(slot, state).
+  template <typename Predicate>
+  void collectCells(const Box& box, Predicate&& keep, std::vector<Vec3>& out) const;
+
+  MapConfig config_;
+  LogOddsModel model_;
+  RingWindow window_;
+  InflationCounters inflation_;
+  bool frontiers_;
+  CellOffsets frontier_offsets_;
+  std::vector<CellOffsets> frontier_beyond_slab_;  // per (axis, side), for sliding
+  int slide_threshold_cells_;
+  std::vector<Cell> cells_;
+  // Per slot brick, how many of its cells are at the free clamp (where a miss changes nothing):
+  // rays pass over the bricks where all are.
+  static constexpr int kCellsPerBrick = RingWindow::kBrickSide * RingWindow::kBrickSide * RingWindow::kBrickSide;
+  std::vector<std::uint8_t> saturated_cells_;
+  // Per axis and slot layer, how many known cells the window's layer holds: sliding skips the
+  // layers that hold none.
+  std::vector<std::int32_t> known_in_layer_[3];
+  std::uint8_t frame_stamp_ = 0;
+  std::uint32_t stamp_sweep_position_ = 0;
+  TimeNs last_update_stamp_ = 0;
+
+  // Per-frame scratch, kept to avoid allocating in the update.
+  std::vector<Ray> rays_;
+  std::vector<std::uint32_t> ray_cells_[2];
+  std::vector<StateChange> changes_;
+  std::vector<InfiniteRay> infinite_rays_;
+};
+
+}  // namespace slopenav::mapping

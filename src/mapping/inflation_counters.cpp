@@ -1,0 +1,113 @@
+#include "slopenav/mapping/inflation_counters.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <cstring>
+
+namespace slopenav::mapping {
+
+InflationCounters::InflationCounters(const MapConfig& config, const RingWindow& window)
+    : unknown_inflation_(config.inflation.unknown_inflation),
+      occupied_offsets_(CellOffsets::ball(config.inflation.r_occ / config.resolution, window)),
+      unknown_offsets_(CellOffsets::ball(config.inflation.r_unk / config.resolution, window)),
+      n_occ_(window.cellCount() + 2 * kPadding, 0) {
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const int sign : {-1, 1}) {
+      occupied_beyond_slab_.push_back(occupied_offsets_.beyondSlab(axis, sign, window));
+      unknown_beyond_slab_.push_back(unknown_offsets_.beyondSlab(axis, sign, window));
+    }
+  }
+  if (unknown_inflation_) n_unk_.assign(window.cellCount() + 2 * kPadding, 0);
+  resetAll();
+}
+
+void InflationCounters::resetAll() {
+  std::fill(n_occ_.begin(), n_occ_.end(), 0);
+  std::fill(n_unk_.begin(), n_unk_.end(), static_cast<std::uint16_t>(unknown_offsets_.size()));
+}
+
+void InflationCounters::scatter(const RingWindow& window, std::vector<std::uint16_t>& counters,
+                                const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta) {
+  if (window.size().x() % 8 == 0 && window.holdsNeighbourhood(idx, offsets.lower(), offsets.upper())) {
+    // Fast path (most cells): the whole neighbourhood is in the window and does not wrap, so
+    // each x-row of it is one or two aligned blocks of eight counters, one vector add each.
+    // (Copies in and out of locals let the compiler use one SIMD add: the counters and the
+    // masks have the same type and might otherwise alias.)
+    const std::uint32_t phase = slot & 7;
+    std::uint16_t* base = counters.data() + kPadding + slot - phase;
+    for (const CellOffsets::RowChunk& chunk : offsets.chunks(phase)) {
+      std::uint16_t* p = base + chunk.linear;
+      std::array<std::uint16_t, 8> row, mask;
+      std::memcpy(row.data(), p, sizeof(row));
+      std::memcpy(mask.data(), chunk.mask.data(), sizeof(mask));
+      if (delta > 0) {
+        for (std::size_t i = 0; i < 8; ++i) row[i] = static_cast<std::uint16_t>(row[i] + mask[i]);
+      } else {
+        for (std::size_t i = 0; i < 8; ++i) row[i] = static_cast<std::uint16_t>(row[i] - mask[i]);
+      }
+      std::memcpy(p, row.data(), sizeof(row));
+    }
+    return;
+  }
+  addInWindow(window, counters, offsets.offsets(), idx, delta);
+}
+
+void InflationCounters::addInWindow(const RingWindow& window, std::vector<std::uint16_t>& counters,
+                                    std::span<const Vec3i> offsets, const Vec3i& idx, int delta) {
+  window.forEachInWindow(idx, offsets, [&](std::uint32_t target) {
+    std::uint16_t& c = counters[kPadding + target];
+    c = static_cast<std::uint16_t>(c + delta);
+  });
+}
+
+void InflationCounters::prefetch(std::uint32_t slot, Occupancy from, Occupancy to) const {
+#if defined(__GNUC__)
+  if (from == Occupancy::Occupied || to == Occupancy::Occupied) {
+    for (const std::int32_t off : occupied_offsets_.rowStarts()) __builtin_prefetch(n_occ_.data() + kPadding + slot + off, 1);
+  }
+  if (unknown_inflation_ && (from == Occupancy::Unknown || to == Occupancy::Unknown)) {
+    for (const std::int32_t off : unknown_offsets_.rowStarts()) __builtin_prefetch(n_unk_.data() + kPadding + slot + off, 1);
+  }
+#else
+  (void)slot;
+  (void)from;
+  (void)to;
+#endif
+}
+
+void InflationCounters::apply(const RingWindow& window, const Vec3i& idx, std::uint32_t slot, Occupancy from,
+                              Occupancy to) {
+  if (from == Occupancy::Occupied) scatter(window, n_occ_, occupied_offsets_, idx, slot, -1);
+  if (to == Occupancy::Occupied) scatter(window, n_occ_, occupied_offsets_, idx, slot, +1);
+  if (!unknown_inflation_) return;
+  if (from == Occupancy::Unknown) scatter(window, n_unk_, unknown_offsets_, idx, slot, -1);
+  if (to == Occupancy::Unknown) scatter(window, n_unk_, unknown_offsets_, idx, slot, +1);
+}
+
+void InflationCounters::forgetDeparting(const RingWindow& window, const Vec3i& idx, std::uint32_t slot, Occupancy state,
+                                        int axis, int interior_sign) {
+  const std::size_t side = static_cast<std::size_t>(2 * axis + (interior_sign > 0 ? 1 : 0));
+  if (state == Occupancy::Occupied) scatter(window, n_occ_, occupied_beyond_slab_[side], idx, slot, -1);
+  if (unknown_inflation_ && state != Occupancy::Unknown) scatter(window, n_unk_, unknown_beyond_slab_[side], idx, slot, +1);
+}
+
+void InflationCounters::resetEntering(std::uint32_t slot) {
+  n_occ_[kPadding + slot] = 0;
+  if (unknown_inflation_) n_unk_[kPadding + slot] = static_cast<std::uint16_t>(unknown_offsets_.size());
+}
+
+void InflationCounters::addToEnteringSlab(const RingWindow& window, const Vec3i& idx, Occupancy state, int axis,
+                                          int slab_coordinate) {
+  if (state == Occupancy::Unknown) return;
+  const int component = slab_coordinate - idx[axis];
+  auto addOver = [&](std::vector<std::uint16_t>& counters, const CellOffsets& offsets, int delta) {
+    if (std::abs(component) <= offsets.reach()) {
+      addInWindow(window, counters, offsets.withComponent(axis, component), idx, delta);
+    }
+  };
+  if (state == Occupancy::Occupied) addOver(n_occ_, occupied_offsets_, +1);
+  if (unknown_inflation_) addOver(n_unk_, unknown_offsets_, -1);
+}
+
+}  // namespace slopenav::mapping

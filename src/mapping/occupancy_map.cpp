@@ -1,0 +1,428 @@
+#include "slopenav/mapping/occupancy_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "segment_clip.hpp"
+#include "slopenav/common/stopwatch.hpp"
+#include "slopenav/common/voxel_traversal.hpp"
+#include "trajectory_cursor.hpp"
+
+namespace slopenav::mapping {
+
+namespace {
+
+// A hint that a cell will soon be written; no effect on results.
+template <typename T>
+void prefetchForWrite(const T* p) {
+#if defined(__GNUC__)
+  __builtin_prefetch(p, 1);
+#else
+  (void)p;
+#endif
+}
+
+const MapConfig& validated(const MapConfig& config) {
+  if (auto v = config.check()) throw std::invalid_argument("map configuration: " + v->key + ": " + v->what);
+  return config;
+}
+
+bool withinSaneRange(const Vec3& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() <= OccupancyMap::kMaxCoordinate; }
+
+FrameRejection checkTrajectory(const std::vector<StampedPose>& trajectory) {
+  if (trajectory.empty()) return FrameRejection::EmptyTrajectory;
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    const Pose& pose = trajectory[i].pose;
+    if (!pose.position.allFinite() || !pose.orientation.coeffs().allFinite() ||
+        std::fabs(pose.orientation.norm() - 1.0) > 1e-3) {
+      return FrameRejection::InvalidPose;
+    }
+    if (!withinSaneRange(pose.position)) return FrameRejection::AbsurdTrajectory;
+    if (i > 0 && trajectory[i].stamp < trajectory[i - 1].stamp) return FrameRejection::UnsortedTrajectory;
+  }
+  return FrameRejection::None;
+}
+
+}  // namespace
+
+std::string_view toString(FrameRejection rejection) {
+  switch (rejection) {
+    case FrameRejection::None: return "none";
+    case FrameRejection::EmptyTrajectory: return "empty sensor trajectory";
+    case FrameRejection::InvalidPose: return "invalid sensor pose";
+    case FrameRejection::AbsurdTrajectory: return "sensor position out of any sane range";
+    case FrameRejection::UnsortedTrajectory: return "sensor trajectory not sorted by time";
+  }
+  return "unknown";
+}
+
+OccupancyMap::OccupancyMap(const MapConfig& config)
+    : config_(validated(config)),
+      model_(config_.probability),
+      window_(config_.window.size_cells),
+      inflation_(config_, window_),
+      frontiers_(config_.frontiers.enabled),
+      frontier_offsets_(CellOffsets::block27(window_)),
+      slide_threshold_cells_(static_cast<int>(std::floor(config_.window.slide_threshold / config_.resolution + 1e-9))),
+      cells_(window_.cellCount()),
+      saturated_cells_(window_.brickCount(), 0) {
+  for (int axis = 0; axis < 3; ++axis) known_in_layer_[axis].assign(static_cast<std::size_t>(window_.size()[axis]), 0);
+  // A clipped ray crosses at most the sum of the window sides in cells.
+  for (auto& slots : ray_cells_) slots.reserve(static_cast<std::size_t>(window_.size().sum()) + 1);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const int sign : {-1, 1}) frontier_beyond_slab_.push_back(frontier_offsets_.beyondSlab(axis, sign, window_));
+  }
+  window_.centerOn(Vec3i::Zero());
+}
+
+void OccupancyMap::reset(const Vec3& center) {
+  if (!withinSaneRange(center)) throw std::invalid_argument("map reset: centre out of any sane range");
+  window_.centerOn(cellIndexOf(center, config_.resolution));
+  std::fill(cells_.begin(), cells_.end(), Cell{});
+  std::fill(saturated_cells_.begin(), saturated_cells_.end(), 0);
+  for (auto& layers : known_in_layer_) std::fill(layers.begin(), layers.end(), 0);
+  inflation_.resetAll();
+}
+
+FrameStats OccupancyMap::insertFrame(const msgs::RegisteredFrame& frame, const msgs::Mid360Pattern& pattern) {
+  const Stopwatch total;
+  FrameStats stats;
+  stats.stamp = frame.stamp;
+  stats.points_received = frame.points.size();
+  stats.invalid_received = frame.invalid.size();
+  stats.rejection = checkTrajectory(frame.sensor_trajectory);
+  if (stats.rejection != FrameRejection::None) {
+    stats.time.total_ms = total.elapsedMs();
+    return stats;
+  }
+
+  Stopwatch stage;
+  beginFrame();
+  followSensor(frame.sensor_trajectory.back().pose.position, stats);
+  stats.time.sliding_ms = stage.elapsedMs();
+
+  stage.restart();
+  castValidPoints(frame, stats);
+  stats.time.ray_casting_ms = stage.elapsedMs();
+
+  stage.restart();
+  castInvalidReturns(frame, pattern, stats);
+  stats.time.infinite_points_ms = stage.elapsedMs();
+
+  updateCounters(stats);
+  last_update_stamp_ = frame.stamp;
+  stats.time.total_ms = total.elapsedMs();
+  return stats;
+}
+
+void OccupancyMap::beginFrame() {
+  frame_stamp_ = frame_stamp_ == 255 ? 1 : static_cast<std::uint8_t>(frame_stamp_ + 1);
+  // A stamp comes back every 255 frames. Sweeping 1/128 of the cells per frame clears every
+  // stale stamp long before its value returns, so "stamp == frame_stamp_" means "updated in
+  // this frame" without clearing anything per frame.
+  const std::uint32_t n = window_.cellCount();  // a power of two
+  const std::uint32_t chunk = (n + 127) / 128;
+  for (std::uint32_t i = 0; i < chunk; ++i) {
+    Cell& c = cells_[(stamp_sweep_position_ + i) & (n - 1)];
+    if (c.stamp != frame_stamp_) c.stamp = 0;
+  }
+  stamp_sweep_position_ = (stamp_sweep_position_ + chunk) & (n - 1);
+}
+
+void OccupancyMap::update(Cell& cell, std::uint32_t slot, bool hit, FrameStats& stats) {
+  cell.stamp = frame_stamp_;
+  const LogOdds before = cell.log_odds;
+  const LogOdds after = hit ? model_.afterHit(before) : model_.afterMiss(before);
+  cell.log_odds = after;
+  ++stats.cells_updated;
+  stats.cells_hit += hit ? 1 : 0;
+  const LogOdds saturation = model_.clampMin();
+  if ((before == saturation) != (after == saturation)) {
+    std::uint8_t& n = saturated_cells_[window_.brickOfSlot(slot)];
+    n = static_cast<std::uint8_t>(after == saturation ? n + 1 : n - 1);
+  }
+  const Occupancy from = model_.classify(before);
+  const Occupancy to = model_.classify(after);
+  if (from != to) changes_.push_back({slot, from, to});
+}
+
+void OccupancyMap::collectRayCells(const Ray& ray, std::vector<std::uint32_t>& slots, FrameStats& stats) const {
+  slots.clear();
+  const double resolution = config_.resolution;
+  auto collectCells = [&](const Vec3& a, const Vec3& b) {
+    // The ends lie in the window box; a clipped end on its far faces falls in a cell just outside.
+    traverseSegment(a, b, resolution, [&](const Vec3i& idx) {
+      if (!window_.contains(idx)) return true;
+      const std::uint32_t slot = window_.slotOf(idx);
+      prefetchForWrite(&cells_[slot]);
+      slots.push_back(slot);
+      return true;
+    });
+  };
+  // The ray walks the bricks first. A brick whose cells are all at the free clamp cannot change
+  // under a miss, so it is passed over; each run of other bricks is walked cell by cell. Where
+  // a brick boundary cannot be located (a ray grazing an edge) the run is extended, which only
+  // adds cells that a miss leaves unchanged or that the ray crosses anyway.
+  const double brick_size = resolution * RingWindow::kBrickSide;
+  const Vec3 d = ray.end - ray.origin;
+  // Where the ray enters and leaves a brick (slab method with the inverse direction; an axis
+  // the ray does not move along never bounds it).
+  Vec3 inverse;
+  for (int a = 0; a < 3; ++a) inverse[a] = d[a] != 0.0 ? 1.0 / d[a] : 0.0;
+  auto enterAndLeave = [&](const Vec3i& brick, double& t_in, double& t_out) {
+    t_in = 0.0;
+    t_out = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      if (d[a] == 0.0) continue;
+      const double t_lo = (brick[a] * brick_size - ray.origin[a]) * inverse[a];
+      const double t_hi = ((brick[a] + 1) * brick_size - ray.origin[a]) * inverse[a];
+      t_in = std::max(t_in, std::min(t_lo, t_hi));
+      t_out = std::min(t_out, std::max(t_lo, t_hi));
+    }
+  };
+  bool in_run = false, first_brick = true;
+  Vec3 run_start = ray.origin;
+  Vec3i previous = Vec3i::Zero();
+  traverseSegment(ray.origin, ray.end, brick_size, [&](const Vec3i& brick) {
+    const bool saturated = saturated_cells_[window_.brickSlotOf(brick)] == kCellsPerBrick;
+    stats.bricks_passed_over += saturated ? 1 : 0;
+    double t_in, t_out;
+    if (!saturated && !in_run) {
+      in_run = true;
+      enterAndLeave(brick, t_in, t_out);
+      run_start = first_brick || t_in > t_out ? ray.origin : ray.origin + t_in * d;
+    } else if (saturated && in_run) {
+      in_run = false;
+      enterAndLeave(previous, t_in, t_out);
+      collectCells(run_start, t_in > t_out ? ray.end : ray.origin + t_out * d);
+    }
+    first_brick = false;
+    previous = brick;
+    return true;
+  });
+  if (in_run) collectCells(run_start, ray.end);
+  stats.cells_traversed += slots.size();
+}
+
+void OccupancyMap::castFreeRays(std::span<const Ray> rays, FrameStats& stats) {
+  // Software pipelining: the cells of ray i + 1 are found (and their memory requested) before
+  // ray i is applied, so the cache misses of far cells overlap instead of queueing one by one.
+  if (rays.empty()) return;
+  collectRayCells(rays[0], ray_cells_[0], stats);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    if (i + 1 < rays.size()) collectRayCells(rays[i + 1], ray_cells_[(i + 1) & 1], stats);
+    for (const std::uint32_t slot : ray_cells_[i & 1]) {
+      Cell& cell = cells_[slot];
+      if (cell.stamp != frame_stamp_) update(cell, slot, false, stats);
+    }
+  }
+}
+
+bool OccupancyMap::occupiedAlong(Vec3 a, Vec3 b) const {
+  if (!clipSegmentToBox(a, b, windowBounds())) return false;
+  bool found = false;
+  traverseSegment(a, b, config_.resolution, [&](const Vec3i& idx) {
+    if (!window_.contains(idx)) return false;
+    found = model_.classify(cells_[window_.slotOf(idx)].log_odds) == Occupancy::Occupied;
+    return !found;
+  });
+  return found;
+}
+
+void OccupancyMap::castValidPoints(const msgs::RegisteredFrame& frame, FrameStats& stats) {
+  const RayConfig& rc = config_.rays;
+  const Box clip = windowBounds();
+  TrajectoryCursor cursor(frame.sensor_trajectory);
+  rays_.clear();
+  // Hits first, so that a cell any point ends in is a hit however many rays cross it.
+  for (const msgs::RegisteredPoint& p : frame.points) {
+    const Vec3 end = p.position.cast<double>();
+    if (!end.allFinite()) {
+      ++stats.skipped_non_finite;
+      continue;
+    }
+    const Vec3 origin = cursor.positionAt(frame.timebase_ns + static_cast<TimeNs>(p.offset_time_ns));
+    const double distance = (end - origin).norm();
+    if (!(distance <= rc.sanity_distance)) {
+      ++stats.skipped_absurd;
+      continue;
+    }
+    if (distance < rc.range_min) {
+      ++stats.skipped_too_close;
+      continue;
+    }
+    ++stats.points_used;
+    Ray ray{origin, end};
+    if (distance > rc.range_max) {
+      ray.end = origin + (end - origin) * (rc.range_max / distance);
+      ++stats.points_beyond_range;
+    } else if (const Vec3i idx = cellIndexOf(end, config_.resolution); window_.contains(idx)) {
+      const std::uint32_t slot = window_.slotOf(idx);
+      Cell& cell = cells_[slot];
+      if (cell.stamp != frame_stamp_) update(cell, slot, true, stats);
+    } else {
+      ++stats.points_outside_window;
+    }
+    if (clipSegmentToBox(ray.origin, ray.end, clip)) rays_.push_back(ray);
+  }
+  // Then one miss for each cell crossed that no point ended in.
+  castFreeRays(rays_, stats);
+}
+
+void OccupancyMap::castInvalidReturns(const msgs::RegisteredFrame& frame, const msgs::Mid360Pattern& pattern,
+                                      FrameStats& stats) {
+  infinite_rays_.clear();
+  const InfinitePointsConfig& ic = config_.infinite_points;
+  if (!ic.enabled) {
+    stats.invalid_ignored = frame.invalid.size();
+    return;
+  }
+  TrajectoryCursor cursor(frame.sensor_trajectory);
+  for (const msgs::InvalidReturn& r : frame.invalid) {
+    if (r.line >= pattern.config().lines) {
+      ++stats.invalid_bad_line;
+      continue;
+    }
+    const TimeNs t = frame.timebase_ns + static_cast<TimeNs>(r.offset_time_ns);
+    const Pose pose = cursor.poseAt(t);
+    const Vec3 direction = (pose.orientation * pattern.direction(t, r.line)).normalized();
+    // Checked against the map as the frame's valid points left it: a net hit in this frame
+    // protects itself from the blind points it causes.
+    if (occupiedAlong(pose.position, pose.position + direction * ic.blind_check_range)) {
+      ++stats.blind_points;
+      continue;
+    }
+    ++stats.infinite_points;
+    infinite_rays_.push_back({pose.position, direction});
+  }
+  const Box clip = windowBounds();
+  rays_.clear();
+  for (const InfiniteRay& ray : infinite_rays_) {
+    Ray r{ray.origin, ray.origin + ray.direction * ic.ray_length};
+    if (clipSegmentToBox(r.origin, r.end, clip)) rays_.push_back(r);
+  }
+  // Only cells the valid points left untouched: each cell changes at most once per frame.
+  castFreeRays(rays_, stats);
+}
+
+void OccupancyMap::updateFrontierCounts(const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta) {
+  auto add = [delta](Cell& c) { c.n_f = static_cast<std::uint8_t>(c.n_f + delta); };
+  if (window_.holdsNeighbourhood(idx, offsets.lower(), offsets.upper())) {
+    Cell* base = cells_.data() + slot;
+    for (const std::int32_t off : offsets.linear()) add(base[off]);
+  } else {
+    window_.forEachInWindow(idx, offsets.offsets(), [&](std::uint32_t target) { add(cells_[target]); });
+  }
+}
+
+void OccupancyMap::updateCounters(FrameStats& stats) {
+  Stopwatch stage;
+  // The counters a change updates are requested a few changes ahead, so that their cache
+  // misses overlap.
+  constexpr std::size_t kAhead = 4;
+  for (std::size_t i = 0; i < changes_.size(); ++i) {
+    if (i + kAhead < changes_.size()) {
+      const StateChange& ahead = changes_[i + kAhead];
+      inflation_.prefetch(ahead.slot, ahead.from, ahead.to);
+    }
+    const StateChange& c = changes_[i];
+    const Vec3i idx = window_.indexOfSlot(c.slot);
+    inflation_.apply(window_, idx, c.slot, c.from, c.to);
+    if ((c.from == Occupancy::Unknown) != (c.to == Occupancy::Unknown)) {
+      const int delta = c.from == Occupancy::Unknown ? 1 : -1;
+      for (int axis = 0; axis < 3; ++axis) known_in_layer_[axis][static_cast<std::size_t>(idx[axis] & (window_.size()[axis] - 1))] += delta;
+    }
+  }
+  stats.time.inflation_ms = stage.elapsedMs();
+  stage.restart();
+  if (frontiers_) {
+    for (std::size_t i = 0; i < changes_.size(); ++i) {
+      if (i + kAhead < changes_.size()) {
+        const Cell* ahead = cells_.data() + changes_[i + kAhead].slot;
+        for (const std::int32_t off : frontier_offsets_.rowStarts()) prefetchForWrite(ahead + off);
+      }
+      const StateChange& c = changes_[i];
+      const int delta = (c.to == Occupancy::Free ? 1 : 0) - (c.from == Occupancy::Free ? 1 : 0);
+      if (delta != 0) updateFrontierCounts(frontier_offsets_, window_.indexOfSlot(c.slot), c.slot, delta);
+    }
+  }
+  stats.time.frontiers_ms = stage.elapsedMs();
+  stats.state_changes = changes_.size();
+  changes_.clear();
+}
+
+// Queries.
+
+Occupancy OccupancyMap::occupancy(const Vec3i& idx) const {
+  return window_.contains(idx) ? model_.classify(cells_[window_.slotOf(idx)].log_odds) : Occupancy::Unknown;
+}
+
+Inflation OccupancyMap::inflation(const Vec3i& idx) const {
+  return window_.contains(idx) ? inflation_.inflationAt(window_.slotOf(idx)) : Inflation::Unknown;
+}
+
+bool OccupancyMap::frontierAt(std::uint32_t slot, Occupancy state) const {
+  const std::uint8_t n_f = cells_[slot].n_f;
+  return frontiers_ && state == Occupancy::Unknown && n_f > 0 && n_f < 27;
+}
+
+bool OccupancyMap::isFrontier(const Vec3i& idx) const {
+  if (!window_.contains(idx)) return false;
+  const std::uint32_t slot = window_.slotOf(idx);
+  return frontierAt(slot, model_.classify(cells_[slot].log_odds));
+}
+
+std::optional<CellCounters> OccupancyMap::countersOf(const Vec3i& idx) const {
+  if (!window_.contains(idx)) return std::nullopt;
+  const std::uint32_t slot = window_.slotOf(idx);
+  return CellCounters{inflation_.occupiedCount(slot), inflation_.unknownCount(slot), cells_[slot].n_f};
+}
+
+template <typename Predicate>
+void OccupancyMap::collectCells(const Box& box, Predicate&& keep, std::vector<Vec3>& out) const {
+  if (box.min().array().isNaN().any() || box.max().array().isNaN().any()) {
+    throw std::invalid_argument("map box query: NaN in the box");
+  }
+  const Box clipped = box.intersection(windowBounds());
+  if (clipped.isEmpty()) return;
+  const Vec3i last_cell = window_.origin() + window_.size() - Vec3i::Ones();
+  const Vec3i lo = cellIndexOf(clipped.min(), config_.resolution).cwiseMax(window_.origin());
+  const Vec3i hi = cellIndexOf(clipped.max(), config_.resolution).cwiseMin(last_cell);
+  Vec3i idx;
+  for (idx.z() = lo.z(); idx.z() <= hi.z(); ++idx.z())
+    for (idx.y() = lo.y(); idx.y() <= hi.y(); ++idx.y())
+      for (idx.x() = lo.x(); idx.x() <= hi.x(); ++idx.x()) {
+        const std::uint32_t slot = window_.slotOf(idx);
+        if (keep(slot, model_.classify(cells_[slot].log_odds))) out.push_back(centerOf(idx));
+      }
+}
+
+void OccupancyMap::collectObstacleCells(const Box& box, ObstacleCells which, std::vector<Vec3>& out) const {
+  if (which == ObstacleCells::OccupiedAndFrontier && frontiers_) {
+    collectCells(
+        box,
+        [this](std::uint32_t slot, Occupancy state) { return state == Occupancy::Occupied || frontierAt(slot, state); },
+        out);
+  } else {
+    collectCells(box, [](std::uint32_t, Occupancy state) { return state != Occupancy::Free; }, out);
+  }
+}
+
+void OccupancyMap::collectOccupiedCells(const Box& box, std::vector<Vec3>& out) const {
+  collectCells(box, [](std::uint32_t, Occupancy state) { return state == Occupancy::Occupied; }, out);
+}
+
+std::optional<Vec3i> OccupancyMap::firstInflatedOnSegment(const Vec3& a, const Vec3& b) const {
+  if (!withinSaneRange(a) || !withinSaneRange(b)) {
+    throw std::invalid_argument("map segment query: end not finite or out of any sane range");
+  }
+  std::optional<Vec3i> found;
+  traverseSegment(a, b, config_.resolution, [&](const Vec3i& cell) {
+    if (!window_.contains(cell) || inflation_.inflationAt(window_.slotOf(cell)) != Inflation::None) found = cell;
+    return !found;
+  });
+  return found;
+}
+
+}  // namespace slopenav::mapping
