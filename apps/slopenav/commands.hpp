@@ -15,5 +15,6 @@ struct GlobalOptions {
 
 void addScenariosCommand(CLI::App& app, const GlobalOptions& options);
 void addSimCommand(CLI::App& app, const GlobalOptions& options);
+void addFlyCommand(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace slopenav::app

@@ -19,6 +19,9 @@ const char* toString(FallbackCause cause) {
     case FallbackCause::InvalidJoystick: return "invalid_joystick";
     case FallbackCause::InvalidOdometry: return "invalid_odometry";
     case FallbackCause::InvalidPath: return "invalid_path";
+    case FallbackCause::StaleJoystick: return "stale_joystick";
+    case FallbackCause::LioDegenerate: return "lio_degenerate";
+    case FallbackCause::LioNotReady: return "lio_not_ready";
   }
   return "unknown";
 }

@@ -190,7 +190,8 @@ TEST(Fallbacks, InvalidPathBrakes) {
 
 TEST(Fallbacks, CallerDetectedCausesBrakeInTheGivenCorridor) {
   const ControllerConfig config;
-  for (FallbackCause cause : {FallbackCause::StaleMap, FallbackCause::InvalidJoystick, FallbackCause::CorridorFailure}) {
+  for (FallbackCause cause : {FallbackCause::StaleMap, FallbackCause::InvalidJoystick, FallbackCause::CorridorFailure,
+                              FallbackCause::StaleJoystick, FallbackCause::LioDegenerate, FallbackCause::LioNotReady}) {
     const Outcome o = flyFallback(config, [cause](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
       return mpc.brake(odometryOf(s, now), mpc.lastValidCorridor(), cause, now);
     });

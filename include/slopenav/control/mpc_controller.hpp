@@ -42,8 +42,11 @@ enum class FallbackCause : std::uint8_t {
   InvalidJoystick,  ///< NaN or out-of-range joystick input (detected by the caller)
   InvalidOdometry,  ///< non-finite odometry: no state to brake from
   InvalidPath,      ///< empty path, non-finite point, speed or yaw reference
+  StaleJoystick,    ///< no RC command for too long: the pilot's link is lost (detected by the caller)
+  LioDegenerate,    ///< the LiDAR-inertial odometry reports a degenerate view (detected by the caller)
+  LioNotReady,      ///< the odometry is still initialising (detected by the caller)
 };
-inline constexpr int kFallbackCauseCount = 10;
+inline constexpr int kFallbackCauseCount = 13;
 const char* toString(FallbackCause cause);
 
 enum class CommandMode : std::uint8_t {

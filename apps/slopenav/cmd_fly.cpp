@@ -1,0 +1,71 @@
+// `slopenav fly`: the main job — an assisted inspection flight of a scenario with the whole
+// navigation stack in the loop, and its report.
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "commands.hpp"
+#include "progress.hpp"
+#include "slopenav/eval/flight.hpp"
+
+namespace slopenav::app {
+
+namespace {
+
+struct FlyOptions {
+  std::string scenario = "narrow";
+  std::filesystem::path out = "out/fly";
+  std::int64_t seed = -1;
+  double duration_s = 0.0;
+  double avoidance_distance_m = 0.0;
+  bool ground_truth_odometry = false;
+  bool inject_latency = false;
+};
+
+void runFly(const FlyOptions& o, const GlobalOptions& g) {
+  const sim::Scenario scenario = sim::Scenario::load(sim::resolveScenario(o.scenario, g.config_dir));
+  const sim::SimulatorConfig sim_config = sim::SimulatorConfig::load(g.config_dir);
+  const nav::NavConfig nav_config = nav::NavConfig::load(g.config_dir);
+  eval::FlightOptions options;
+  options.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.world.seed;
+  options.duration = fromSeconds(o.duration_s);
+  options.ground_truth_odometry = o.ground_truth_odometry || nav_config.settings.ground_truth_odometry;
+  options.inject_latency = o.inject_latency || nav_config.settings.inject_latency;
+  if (o.avoidance_distance_m > 0.0) options.avoidance_distance = o.avoidance_distance_m;
+
+  const double total_s = o.duration_s > 0.0 ? o.duration_s : scenario.duration_s;
+  spdlog::info("flying '{}' (seed {}, {} s{}) -> {}", scenario.name, options.seed, total_s,
+               options.ground_truth_odometry ? ", GROUND-TRUTH ODOMETRY" : "", o.out.string());
+  Progress progress(total_s);
+  const eval::FlightResult result =
+      eval::flyScenario(scenario, sim_config, nav_config, options, o.out, [&](const sim::Simulator& sim) {
+        progress.update(toSeconds(sim.now()), fmt::format("{} collisions, battery {:.0f} %", sim.contacts().size(),
+                                                          100.0 * sim.battery().stateOfCharge()));
+      });
+  progress.finish();
+  const auto& s = result.summary;
+  spdlog::info("{} collisions, d_min {:.2f} m, {:.1f} m flown in {:.0f} s, LIO ATE {} m; report: {}",
+               s["collisions"]["count"].get<int>(), s["d_min_m"].is_null() ? 0.0 : s["d_min_m"].get<double>(),
+               s["trajectory_length_m"].get<double>(), s["flight_time_s"].get<double>(), s["ate_rmse_m"].dump(),
+               (o.out / "report.html").string());
+}
+
+}  // namespace
+
+void addFlyCommand(CLI::App& app, const GlobalOptions& options) {
+  auto o = std::make_shared<FlyOptions>();
+  auto* cmd = app.add_subcommand("fly", "an assisted inspection flight of a scenario with the whole stack, and its report");
+  cmd->add_option("--scenario", o->scenario, "built-in scenario name or a scenario .yaml file")->capture_default_str();
+  cmd->add_option("--out", o->out, "output folder")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the flight's random processes (default: the scenario's)");
+  cmd->add_option("--duration", o->duration_s, "simulated seconds (default: the scenario's)")->check(CLI::PositiveNumber);
+  cmd->add_option("--avoidance-distance", o->avoidance_distance_m,
+                  "obstacle avoidance distance d_0 in m (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--ground-truth-odometry", o->ground_truth_odometry,
+                "fly with the simulator's true odometry instead of the LIO (fault isolation)");
+  cmd->add_flag("--inject-latency", o->inject_latency, "delay each module's output by its measured compute time");
+  cmd->callback([o, &options] { runFly(*o, options); });
+}
+
+}  // namespace slopenav::app

@@ -1,0 +1,45 @@
+#pragma once
+// What the evaluator records of one closed-loop flight (truth side), and the run's settings.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "slopenav/common/pose.hpp"
+#include "slopenav/control/mpc_controller.hpp"
+#include "slopenav/sim/simulator.hpp"
+
+namespace slopenav::eval {
+
+/// One sample of the report's time series (10 Hz by default).
+struct SeriesSample {
+  double t = 0.0;                     ///< s
+  Vec3 position = Vec3::Zero();       ///< truth, world
+  Vec3 velocity = Vec3::Zero();       ///< truth, world
+  double d_min = 0.0;                 ///< drone centre to the nearest obstacle, m
+  double clearance = 0.0;             ///< body to the nearest obstacle, m
+  Vec3 stick_velocity = Vec3::Zero(); ///< the pilot's velocity command (v_joy), world, m/s
+  double battery_percent = 0.0;
+  vehicle::LedState led;
+  control::CommandMode mode = control::CommandMode::LevelHover;
+  control::FallbackCause cause = control::FallbackCause::None;
+  bool commanded_direction_clear = false;  ///< the body fits 2 m along the stick's direction
+};
+
+struct FlightRecord {
+  std::string assistant;
+  std::vector<SeriesSample> series;
+  std::vector<StampedPose> truth_trajectory;     ///< body, at the IMU rate
+  std::vector<StampedPose> estimated_trajectory;  ///< the assistant's odometry, same stamps
+  std::vector<sim::Contact> contacts;
+  double min_clearance = std::numeric_limits<double>::infinity();  ///< over every contact check
+  double min_centre_distance = std::numeric_limits<double>::infinity();
+  double trajectory_length = 0.0;
+  double max_speed = 0.0;
+  double flight_time_s = 0.0;
+  double battery_used_percent = 0.0;
+  std::size_t waypoints_reached = 0;
+  std::size_t waypoints_total = 0;
+};
+
+}  // namespace slopenav::eval

@@ -1,0 +1,142 @@
+#include "slopenav/eval/metrics.hpp"
+
+#include <Eigen/SVD>
+
+#include "slopenav/common/stats.hpp"
+#include "slopenav/world/object_kind.hpp"
+
+namespace slopenav::eval {
+
+Pose alignTrajectories(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& estimate,
+                       std::size_t begin, std::size_t end) {
+  end = std::min({end, truth.size(), estimate.size()});
+  if (end <= begin) return {};
+  Vec3 mean_t = Vec3::Zero(), mean_e = Vec3::Zero();
+  for (std::size_t i = begin; i < end; ++i) {
+    mean_t += truth[i].pose.position;
+    mean_e += estimate[i].pose.position;
+  }
+  const double n = static_cast<double>(end - begin);
+  mean_t /= n;
+  mean_e /= n;
+  Mat3 h = Mat3::Zero();
+  for (std::size_t i = begin; i < end; ++i) {
+    h += (estimate[i].pose.position - mean_e) * (truth[i].pose.position - mean_t).transpose();
+  }
+  const Eigen::JacobiSVD<Mat3> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Mat3 d = Mat3::Identity();
+  d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
+  Mat3 r = svd.matrixV() * d * svd.matrixU().transpose();
+  // A trajectory that hardly moves does not fix a rotation: keep the orientations' relation.
+  if (h.norm() < 1e-9) r = (truth[begin].pose.orientation * estimate[begin].pose.orientation.conjugate()).toRotationMatrix();
+  return {mean_t - r * mean_e, Quat(r).normalized()};
+}
+
+TrajectoryError trajectoryError(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& estimate) {
+  TrajectoryError e;
+  e.pairs = std::min(truth.size(), estimate.size());
+  if (e.pairs < 2) return e;
+  const Pose all = alignTrajectories(truth, estimate, 0, e.pairs);
+  double sum = 0.0, length = 0.0;
+  for (std::size_t i = 0; i < e.pairs; ++i) {
+    sum += (all.apply(estimate[i].pose.position) - truth[i].pose.position).squaredNorm();
+    if (i > 0) length += (truth[i].pose.position - truth[i - 1].pose.position).norm();
+  }
+  e.ate_rmse_m = std::sqrt(sum / static_cast<double>(e.pairs));
+  const std::size_t head = std::max<std::size_t>(2, e.pairs / 10);
+  const Pose start = alignTrajectories(truth, estimate, 0, head);
+  if (length > 1.0) {
+    e.drift_percent = 100.0 * (start.apply(estimate.back().pose.position) - truth.back().pose.position).norm() / length;
+  }
+  return e;
+}
+
+StickFollowing stickFollowing(const std::vector<SeriesSample>& series, double free_distance) {
+  StickFollowing f;
+  std::vector<double> ratios, errors;
+  for (const auto& s : series) {
+    const double asked = s.stick_velocity.norm();
+    if (asked < 0.2 || s.cause != control::FallbackCause::None || !(s.d_min > free_distance)) continue;
+    ratios.push_back(s.velocity.dot(s.stick_velocity / asked) / asked);
+    errors.push_back((s.velocity - s.stick_velocity).norm());
+  }
+  f.samples = ratios.size();
+  if (!ratios.empty()) {
+    f.median_speed_ratio = median(ratios);
+    f.velocity_rms_error_mps = rms(errors);
+  }
+  return f;
+}
+
+double timeStuckAgainstClearCorridor(const std::vector<SeriesSample>& series, double series_period_s) {
+  double stuck = 0.0;
+  for (const auto& s : series) {
+    if (s.stick_velocity.norm() >= 0.3 && s.velocity.norm() < 0.15 && s.commanded_direction_clear) stuck += series_period_s;
+  }
+  return stuck;
+}
+
+namespace {
+
+nlohmann::json timingJson(const std::vector<double>& samples) {
+  const Summary s = summarize(samples);
+  return {{"count", s.count}, {"median", s.median}, {"p99", s.p99}, {"mean", s.mean}, {"max", s.max}};
+}
+
+// JSON has no infinity: a distance nobody came close to is null.
+nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+nlohmann::json summaryOf(const FlightRecord& record, const SummaryContext& context) {
+  nlohmann::json collisions = nlohmann::json::array();
+  for (const auto& c : record.contacts) {
+    collisions.push_back({{"time_s", toSeconds(c.time)},
+                          {"kind", world::toString(c.kind)},
+                          {"position", {c.drone_position.x(), c.drone_position.y(), c.drone_position.z()}}});
+  }
+  const TrajectoryError error = trajectoryError(record.truth_trajectory, record.estimated_trajectory);
+  const StickFollowing following = stickFollowing(record.series, context.avoidance_distance_m + 1.0);
+  nlohmann::json j = {
+      {"scenario", context.scenario},
+      {"assistant", record.assistant},
+      {"seed", context.seed},
+      {"odometry_source", context.odometry_source},
+      {"avoidance_distance_m", context.avoidance_distance_m},
+      {"drone_size_m", context.drone_size_m},
+      {"collisions", {{"count", record.contacts.size()}, {"events", collisions}}},
+      {"min_clearance_m", finiteOrNull(record.min_clearance)},
+      {"d_min_m", finiteOrNull(record.min_centre_distance)},
+      {"trajectory_length_m", record.trajectory_length},
+      {"flight_time_s", record.flight_time_s},
+      {"max_speed_mps", record.max_speed},
+      {"battery_used_percent", record.battery_used_percent},
+      {"ate_rmse_m", finiteOrNull(error.ate_rmse_m)},
+      {"drift_percent", finiteOrNull(error.drift_percent)},
+      {"pilot_command_following",
+       {{"samples", following.samples},
+        {"median_speed_ratio", finiteOrNull(following.median_speed_ratio)},
+        {"velocity_rms_error_mps", finiteOrNull(following.velocity_rms_error_mps)}}},
+      {"time_stuck_against_clear_corridor_s", timeStuckAgainstClearCorridor(record.series, context.series_period_s)},
+      {"route_progress", record.waypoints_total ? static_cast<double>(record.waypoints_reached) / record.waypoints_total : 1.0},
+  };
+  nlohmann::json fallbacks = nlohmann::json::object(), fallback_time = nlohmann::json::object();
+  if (context.stack) {
+    const auto& f = context.stack->fallbacks();
+    const double tick_s = 1.0 / context.stack->config().settings.mpc_rate_hz;
+    for (int c = 1; c < control::kFallbackCauseCount; ++c) {
+      const char* name = control::toString(static_cast<control::FallbackCause>(c));
+      fallbacks[name] = f.episodes[c];
+      fallback_time[name] = static_cast<double>(f.ticks[c]) * tick_s;
+    }
+    const auto& t = context.stack->timings();
+    j["compute_ms"] = {{"lio_imu", timingJson(t.lio_imu_ms)}, {"lio_scan", timingJson(t.lio_scan_ms)},
+                       {"map", timingJson(t.map_ms)},         {"frontend", timingJson(t.frontend_ms)},
+                       {"mpc", timingJson(t.mpc_ms)}};
+  }
+  j["fallbacks"] = fallbacks;
+  j["fallback_time_s"] = fallback_time;
+  return j;
+}
+
+}  // namespace slopenav::eval

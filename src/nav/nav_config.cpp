@@ -1,0 +1,40 @@
+#include "slopenav/nav/nav_config.hpp"
+
+#include <fmt/format.h>
+
+namespace slopenav::nav {
+
+NavSettings NavSettings::fromYaml(const ConfigNode& node) {
+  NavSettings s;
+  node.read("path_rate_hz", s.path_rate_hz, Range::closed(1.0, 100.0));
+  node.read("mpc_rate_hz", s.mpc_rate_hz, Range::closed(10.0, 1000.0));
+  node.read("joystick_timeout_s", s.joystick_timeout_s, Range::closed(0.05, 10.0));
+  node.read("map_timeout_s", s.map_timeout_s, Range::closed(0.05, 10.0));
+  node.read("degenerate_updates_to_brake", s.degenerate_updates_to_brake, 1, 1000);
+  node.read("ground_truth_odometry", s.ground_truth_odometry);
+  node.read("inject_latency", s.inject_latency);
+  return s;
+}
+
+NavConfig NavConfig::load(const std::filesystem::path& dir) {
+  NavConfig c;
+  c.settings = loadConfigFile<NavSettings>(dir / "nav.yaml");
+  c.lio = loadConfigFile<lio::LioConfig>(dir / "lio.yaml");
+  c.map = loadConfigFile<mapping::MapConfig>(dir / "map.yaml");
+  c.planner = loadConfigFile<planning::PlannerConfig>(dir / "planner.yaml");
+  c.controller = loadConfigFile<control::ControllerConfig>(dir / "control.yaml");
+  c.pattern = msgs::Mid360PatternConfig::fromYaml(ConfigNode::loadFile(dir / "lidar.yaml").child("pattern"));
+  return c;
+}
+
+void NavConfig::setAvoidanceDistance(double d0) {
+  mapping::MapConfig candidate = map;
+  candidate.inflation.r_occ = d0;
+  candidate.inflation.r_unk = d0;
+  if (const auto violation = candidate.check()) {
+    throw ConfigError(fmt::format("avoidance distance {} m: map.yaml key '{}': {}", d0, violation->key, violation->what));
+  }
+  map = candidate;
+}
+
+}  // namespace slopenav::nav
