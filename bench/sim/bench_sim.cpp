@@ -7,9 +7,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include "slopenav/common/stopwatch.hpp"
+#include "slopenav/sim/unassisted_flight.hpp"
 #include "slopenav/world/world_generator.hpp"
 
 namespace slopenav::bench {
@@ -71,7 +73,24 @@ double patternCoverage(const msgs::Mid360Pattern& pattern, double duration_s) {
   return static_cast<double>(std::count(covered.begin(), covered.end(), 1)) / static_cast<double>(covered.size());
 }
 
-void runBenchSim(const BenchSimOptions& o, const SimBenchFigures& add_realtime_factor) {
+/// Simulated seconds per wall second of the whole simulator, one thread: the vehicle at 1 kHz,
+/// the IMU, the Mid-360 at full rate, the pilot, contacts, flown unassisted through the
+/// scenario. The best of `repeats` runs.
+double realtimeFactor(const BenchSimOptions& o) {
+  const std::filesystem::path file(o.scenario);
+  const sim::Scenario scenario = sim::Scenario::load(file);
+  const sim::SimulatorConfig config = sim::SimulatorConfig::load(std::filesystem::path(o.lidar_config).parent_path());
+  double best = 0.0;
+  for (int r = 0; r < o.repeats; ++r) {
+    sim::Simulator simulator(scenario, config, scenario.world.seed);
+    Stopwatch clock;
+    sim::flyUnassisted(simulator, fromSeconds(o.seconds), 100.0, {});
+    best = std::max(best, toSeconds(simulator.now()) / (clock.elapsedMs() * 1e-3));
+  }
+  return best;
+}
+
+void runBenchSim(const BenchSimOptions& o) {
   Stopwatch clock;
   const world::ScenarioWorldSpec scenario = world::readScenarioWorld(ConfigNode::loadFile(o.scenario));
   const world::World world = world::buildScenarioWorld(scenario);
@@ -148,23 +167,25 @@ void runBenchSim(const BenchSimOptions& o, const SimBenchFigures& add_realtime_f
   result["coverage_0_1s"] = patternCoverage(pattern, 0.1);
   result["coverage_0_5s"] = patternCoverage(pattern, 0.5);
   result["coverage_1s"] = patternCoverage(pattern, 1.0);
-  if (add_realtime_factor) add_realtime_factor(SimBenchContext{scenario, world, scene, lidar}, result);
+  result["realtime_factor"] = realtimeFactor(o);
   std::cout << (o.json ? result.dump() : result.dump(2)) << std::endl;
 }
 
 }  // namespace
 
-void addBenchSimCommand(CLI::App& bench_group, SimBenchFigures add_realtime_factor) {
+void addBenchSimCommand(CLI::App& bench_group) {
   auto options = std::make_shared<BenchSimOptions>();
   CLI::App* cmd = bench_group.add_subcommand(
       "sim", "LiDAR simulation and ray-casting throughput on a dense-vegetation scene (JSON on stdout)");
   cmd->add_flag("--json", options->json, "one-line JSON (the default is indented JSON)");
   cmd->add_option("--scenario", options->scenario, "scenario file whose world is scanned")->check(CLI::ExistingFile);
-  cmd->add_option("--lidar-config", options->lidar_config, "LiDAR configuration file")->check(CLI::ExistingFile);
+  cmd->add_option("--lidar-config", options->lidar_config,
+                  "LiDAR configuration file (the simulator's other files are read beside it)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--seconds", options->seconds, "simulated LiDAR time per repetition, s")->check(CLI::Range(0.05, 60.0));
   cmd->add_option("--speed", options->speed, "flight speed along the scenario's route, m/s")->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--repeats", options->repeats, "repetitions; the best is reported")->check(CLI::Range(1, 20));
-  cmd->callback([options, add_realtime_factor] { runBenchSim(*options, add_realtime_factor); });
+  cmd->callback([options] { runBenchSim(*options); });
 }
 
 }  // namespace slopenav::bench
