@@ -16,5 +16,7 @@ struct GlobalOptions {
 void addScenariosCommand(CLI::App& app, const GlobalOptions& options);
 void addSimCommand(CLI::App& app, const GlobalOptions& options);
 void addFlyCommand(CLI::App& app, const GlobalOptions& options);
+void addExperimentsCommand(CLI::App& app, const GlobalOptions& options);
+void addCampaignCommand(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace slopenav::app

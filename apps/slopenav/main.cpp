@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   slopenav::app::addScenariosCommand(app, options);
   slopenav::app::addSimCommand(app, options);
   slopenav::app::addFlyCommand(app, options);
+  slopenav::app::addExperimentsCommand(app, options);
+  slopenav::app::addCampaignCommand(app, options);
 
   CLI::App* bench = app.add_subcommand("bench", "benchmarks of the hot paths, JSON on stdout");
   bench->require_subcommand(1);

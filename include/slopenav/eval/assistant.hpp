@@ -4,6 +4,7 @@
 // the drone's sensor outputs and applies its commands.
 
 #include <optional>
+#include <span>
 #include <string>
 
 #include "slopenav/eval/voxel_cloud.hpp"
@@ -22,6 +23,8 @@ class Assistant {
   virtual std::optional<nav::NavCommand> tick(TimeNs now) = 0;
   /// The odometry the assistant flies with, if it estimates one (for the LIO's ATE).
   virtual std::optional<msgs::Odometry> odometry() const { return std::nullopt; }
+  /// The point cloud it mapped, if any (for the report's 3D view).
+  virtual std::span<const Vec3f> mappedPoints() const { return {}; }
 };
 
 /// Our stack: LIO + mapping + planning + control, fed only with the drone's sensors (and the
@@ -34,6 +37,7 @@ class NavAssistant final : public Assistant {
   void onOutputs(const sim::SensorOutputs& outputs, const sim::Simulator& sim) override;
   std::optional<nav::NavCommand> tick(TimeNs now) override { return stack_.tick(now); }
   std::optional<msgs::Odometry> odometry() const override { return stack_.odometry(); }
+  std::span<const Vec3f> mappedPoints() const override { return cloud_.points(); }
 
   nav::NavigationStack& stack() { return stack_; }
   const nav::NavigationStack& stack() const { return stack_; }

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "slopenav/eval/baseline_assistant.hpp"
 #include "slopenav/eval/closed_loop.hpp"
 
 namespace slopenav::eval {
@@ -33,10 +34,16 @@ struct FlightResult {
   nlohmann::json summary;
 };
 
-/// `configure` may adjust the stack's configuration last (e.g. an ablation); `out` may be
-/// empty (no files written).
+/// Flies with our stack configured by `nav_config` (the options' switches and avoidance
+/// distance applied on top). `out` may be empty (no files written).
 FlightResult flyScenario(const sim::Scenario& scenario, const sim::SimulatorConfig& sim_config,
                          nav::NavConfig nav_config, const FlightOptions& options, const std::filesystem::path& out,
+                         const ProgressCallback& progress = {});
+
+/// Flies the same scenario with a baseline assistant (summary.json, report.html and the truth
+/// trajectory are written; it builds no map).
+FlightResult flyBaseline(const sim::Scenario& scenario, const sim::SimulatorConfig& sim_config,
+                         const BaselineParams& baseline, const FlightOptions& options, const std::filesystem::path& out,
                          const ProgressCallback& progress = {});
 
 }  // namespace slopenav::eval

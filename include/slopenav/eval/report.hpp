@@ -6,6 +6,7 @@
 // compute times, and a 3D view of the map and trajectory.
 
 #include <filesystem>
+#include <span>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -19,7 +20,7 @@ struct ReportInputs {
   const FlightRecord& record;
   const nlohmann::json& summary;
   const world::World& world;
-  const std::vector<Vec3f>& map_points;  ///< e.g. the registered cloud, downsampled
+  std::span<const Vec3f> map_points;  ///< e.g. the registered cloud, downsampled
 };
 
 /// The data object the page reads (exposed for tests).

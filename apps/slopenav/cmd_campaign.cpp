@@ -1,0 +1,51 @@
+// `slopenav campaign`: many randomized assisted flights and their safety statistics.
+
+#include <iostream>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "commands.hpp"
+#include "slopenav/eval/campaign.hpp"
+
+namespace slopenav::app {
+
+void addCampaignCommand(CLI::App& app, const GlobalOptions& options) {
+  struct Options {
+    std::vector<std::string> scenarios{"narrow", "field-nd3", "field-nd6", "field-bnd2", "mavic-bench", "dynamic"};
+    int seeds = 10;
+    std::string shard = "0/1";
+    double duration_s = 60.0;
+    int jobs = 1;
+    bool json = false;
+    std::filesystem::path out;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("campaign", "randomized assisted flights: collisions per km, clearances, fallbacks");
+  cmd->add_option("--scenarios", o->scenarios, "scenarios to randomize")->delimiter(',')->capture_default_str();
+  cmd->add_option("--seeds", o->seeds, "randomized variants per scenario")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--shard", o->shard, "i/n: run every n-th flight starting at i (0-based)")->capture_default_str();
+  cmd->add_option("--duration", o->duration_s, "simulated seconds per flight (0: the scenario's)")->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "flights run in parallel")->check(CLI::Range(1, 256))->capture_default_str();
+  cmd->add_option("--out", o->out, "folder for each flight's summary.json");
+  cmd->add_flag("--json", o->json, "one-line JSON (the default is indented JSON)");
+  cmd->callback([o, &options] {
+    eval::CampaignSettings s;
+    s.config_dir = options.config_dir;
+    s.scenarios = o->scenarios;
+    s.seeds = o->seeds;
+    int i = 0, n = 0;
+    if (std::sscanf(o->shard.c_str(), "%d/%d", &i, &n) != 2 || n < 1 || i < 0 || i >= n) {
+      throw CLI::ValidationError("--shard", fmt::format("expected i/n with 0 <= i < n, got '{}'", o->shard));
+    }
+    s.shard_index = i;
+    s.shard_count = n;
+    s.duration_s = o->duration_s;
+    s.jobs = o->jobs;
+    s.out_dir = o->out;
+    const nlohmann::json result = eval::runCampaign(s);
+    std::cout << (o->json ? result.dump() : result.dump(2)) << std::endl;
+  });
+}
+
+}  // namespace slopenav::app

@@ -1,0 +1,35 @@
+#pragma once
+// A campaign: many assisted flights over randomized worlds and pilot scripts, the statistics a
+// safety case needs (collisions per kilometre, the clearance distribution, fallbacks), and a
+// deterministic split of the flights into shards so any batch scheduler can spread it out.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace slopenav::eval {
+
+struct CampaignSettings {
+  std::filesystem::path config_dir;
+  std::vector<std::string> scenarios;
+  int seeds = 10;         ///< randomized variants per scenario
+  int shard_index = 0;    ///< this shard runs flights i with i % shard_count == shard_index
+  int shard_count = 1;
+  double duration_s = 0.0;  ///< per flight; 0: the scenario's
+  int jobs = 1;             ///< flights run in parallel threads
+  std::filesystem::path out_dir;  ///< per-flight summaries when not empty
+};
+
+/// One randomized flight: scenario, variant k: world seed, flight seed, pilot speed and noise.
+struct CampaignFlight {
+  std::string scenario;
+  int variant = 0;
+};
+
+std::vector<CampaignFlight> campaignFlights(const CampaignSettings& settings);
+
+nlohmann::json runCampaign(const CampaignSettings& settings);
+
+}  // namespace slopenav::eval
