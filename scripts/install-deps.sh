@@ -28,3 +28,10 @@ if ((${#missing[@]})); then
 else
   echo "install-deps: all Debian packages present"
 fi
+
+# The report's browser check drives Debian's Chromium through playwright-core (npm).
+web_dir="$(cd "$(dirname "$0")/../web" && pwd)"
+if [ ! -f "$web_dir/node_modules/playwright-core/package.json" ]; then
+  echo "install-deps: installing the report check's npm packages"
+  (cd "$web_dir" && npm ci --no-audit --no-fund --loglevel=error)
+fi

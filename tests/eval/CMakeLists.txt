@@ -1,0 +1,10 @@
+slopenav_test(test_eval
+  SOURCES test_metrics.cpp test_flight.cpp test_campaign.cpp
+  DEPS slopenav::eval)
+
+# The flight report in a real headless browser (Debian's Chromium through playwright-core):
+# a short assisted flight, then the page must load offline without console errors and draw.
+add_test(NAME ReportRendersInChromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_report.sh $<TARGET_FILE:slopenav> ${PROJECT_SOURCE_DIR}/web
+                 ${CMAKE_CURRENT_BINARY_DIR}/report_check)
+set_tests_properties(ReportRendersInChromium PROPERTIES TIMEOUT 600)

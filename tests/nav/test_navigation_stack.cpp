@@ -1,0 +1,165 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "slopenav/nav/navigation_stack.hpp"
+#include "slopenav/sim/simulator.hpp"
+
+using namespace slopenav;
+using control::FallbackCause;
+
+namespace {
+
+const std::filesystem::path kConfig = SLOPENAV_CONFIG_DIR;
+
+// A hovering start in the open with the pilot's sticks centred, unless a segment says otherwise.
+sim::Scenario openField(const std::string& segments = "") {
+  const auto file = std::filesystem::temp_directory_path() / "nav_test_open.yaml";
+  std::ofstream(file) << R"(
+description: "test: open field"
+seed: 3
+duration_s: 30
+start: {position: [0, 0, 1.5], yaw_deg: 0}
+world:
+  terrain: {min_xy: [-30, -30], max_xy: [30, 30], inclination_deg: 0, roughness_m: 0.02, cell_m: 1.0}
+  boxes:
+    - {position: [6, 0], size_m: [1, 4, 3]}
+pilot:
+  waypoints: [{p: [0, 0, 1.5], hold_s: 100}]
+)" << segments;
+  return sim::Scenario::load(file);
+}
+
+// What happened in a closed-loop run, and the faults to inject into the drone's inputs.
+struct Run {
+  std::function<bool(TimeNs)> drop_lidar = [](TimeNs) { return false; };
+  std::function<bool(TimeNs)> drop_imu = [](TimeNs) { return false; };
+  std::function<void(msgs::JoystickCommand&, TimeNs)> edit_joystick = [](msgs::JoystickCommand&, TimeNs) {};
+  bool ground_truth = false;
+
+  double max_speed_after = 0.0;   // after `settle`
+  double max_rate = 0.0;
+  double min_throttle = 1.0, max_throttle = 0.0;
+  Vec3 start = Vec3::Zero(), end = Vec3::Zero();
+  std::size_t contacts = 0;
+  std::vector<msgs::BodyRateThrust> commands;
+  nav::FallbackStats fallbacks;
+  msgs::OdometrySource odometry_source = msgs::OdometrySource::Lio;
+
+  void fly(const sim::Scenario& scenario, double seconds, double settle) {
+    const sim::SimulatorConfig sim_config = sim::SimulatorConfig::load(kConfig);
+    nav::NavConfig config = nav::NavConfig::load(kConfig);
+    config.settings.ground_truth_odometry = ground_truth;
+    nav::NavigationStack stack(config);
+    sim::Simulator sim(scenario, sim_config, 11);
+    start = sim.truthState().position;
+    while (sim.now() < fromSeconds(seconds)) {
+      sim.step();
+      sim::SensorOutputs out = sim.takeOutputs();
+      const TimeNs t = sim.now();
+      if (out.imu && !drop_imu(t)) {
+        if (ground_truth) stack.onTruthOdometry(sim.truthOdometry());
+        stack.onImu(*out.imu);
+      }
+      if (out.lidar && !drop_lidar(t)) stack.onLidarFrame(*out.lidar);
+      if (out.joystick) {
+        edit_joystick(*out.joystick, t);
+        stack.onJoystick(*out.joystick);
+      }
+      if (auto c = stack.tick(t)) {
+        sim.setCommand(c->command);
+        commands.push_back(c->command);
+        max_rate = std::max(max_rate, c->command.body_rate.norm());
+        min_throttle = std::min(min_throttle, c->command.throttle);
+        max_throttle = std::max(max_throttle, c->command.throttle);
+      }
+      if (toSeconds(t) > settle) max_speed_after = std::max(max_speed_after, sim.truthState().velocity.norm());
+    }
+    end = sim.truthState().position;
+    contacts = sim.contacts().size();
+    fallbacks = stack.fallbacks();
+    if (stack.odometry()) odometry_source = stack.odometry()->source;
+  }
+  std::uint64_t episodes(FallbackCause c) const { return fallbacks.episodes[static_cast<std::size_t>(c)]; }
+  void expectBoundedCommands(const control::ControllerConfig& config) const {
+    EXPECT_GE(min_throttle, config.flatness.throttle_min - 1e-9);
+    EXPECT_LE(max_throttle, config.flatness.throttle_max + 1e-9);
+    EXPECT_LE(max_rate, std::hypot(config.flatness.max_roll_pitch_rate, config.flatness.max_yaw_rate) + 1e-9);
+  }
+};
+
+const control::ControllerConfig& controllerConfig() {
+  static const control::ControllerConfig c = nav::NavConfig::load(kConfig).controller;
+  return c;
+}
+
+}  // namespace
+
+TEST(NavigationStack, HoldsAHoverWithCentredSticks) {
+  Run run;
+  run.fly(openField(), 8.0, 3.0);
+  EXPECT_EQ(run.contacts, 0u);
+  EXPECT_LT((run.end - run.start).norm(), 0.5);
+  EXPECT_LT(run.max_speed_after, 0.3);
+  run.expectBoundedCommands(controllerConfig());
+}
+
+TEST(NavigationStack, LidarDropoutBrakesHoldsAndRecovers) {
+  Run run;
+  run.drop_lidar = [](TimeNs t) { return t > fromSeconds(4.0) && t < fromSeconds(5.5); };
+  // The pilot pushes forward the whole time: the drone must stop while blind.
+  run.fly(openField("  segments:\n    - {start_s: 2, duration_s: 6, forward: 0.4, left: 0, up: 0, yaw: 0}\n"), 8.0, 0.0);
+  EXPECT_GE(run.episodes(FallbackCause::StaleMap), 1u);
+  EXPECT_EQ(run.contacts, 0u);
+  run.expectBoundedCommands(controllerConfig());
+}
+
+TEST(NavigationStack, InvalidAndLostJoystickBrake) {
+  Run run;
+  run.edit_joystick = [](msgs::JoystickCommand& j, TimeNs t) {
+    if (t > fromSeconds(4.0) && t < fromSeconds(4.5)) j.forward = std::nan("");
+    if (t > fromSeconds(6.0)) j.stamp = fromSeconds(6.0);  // the link is lost: the last command ages
+  };
+  run.fly(openField("  segments:\n    - {start_s: 2, duration_s: 8, forward: 0.4, left: 0, up: 0, yaw: 0}\n"), 9.0, 0.0);
+  EXPECT_GE(run.episodes(FallbackCause::InvalidJoystick), 1u);
+  EXPECT_GE(run.episodes(FallbackCause::StaleJoystick), 1u);
+  EXPECT_EQ(run.contacts, 0u);
+  run.expectBoundedCommands(controllerConfig());
+}
+
+TEST(NavigationStack, ImuGapIsSurvived) {
+  Run run;
+  run.drop_imu = [](TimeNs t) { return t > fromSeconds(4.0) && t < fromSeconds(4.15); };
+  run.fly(openField(), 7.0, 5.0);
+  EXPECT_EQ(run.contacts, 0u);
+  EXPECT_LT(run.max_speed_after, 0.5);
+  run.expectBoundedCommands(controllerConfig());
+}
+
+TEST(NavigationStack, PushedTowardABoxStopsBeforeIt) {
+  Run run;
+  run.fly(openField("  segments:\n    - {start_s: 2, duration_s: 10, forward: 1.0, left: 0, up: 0, yaw: 0}\n"), 12.0, 0.0);
+  EXPECT_EQ(run.contacts, 0u);
+  EXPECT_LT(run.end.x(), 5.5 - 0.3);  // the box's face is at x = 5.5
+  EXPECT_GT(run.end.x(), 2.0);        // and it did fly toward it
+}
+
+TEST(NavigationStack, GroundTruthSwitchIsStamped) {
+  Run run;
+  run.ground_truth = true;
+  run.fly(openField(), 4.0, 2.0);
+  EXPECT_EQ(run.odometry_source, msgs::OdometrySource::GroundTruth);
+  EXPECT_EQ(run.contacts, 0u);
+}
+
+TEST(NavigationStack, SameSeedSameCommands) {
+  Run a, b;
+  a.fly(openField("  segments:\n    - {start_s: 1, duration_s: 3, forward: 0.5, left: 0.2, up: 0, yaw: 0.1}\n"), 4.0, 0.0);
+  b.fly(openField("  segments:\n    - {start_s: 1, duration_s: 3, forward: 0.5, left: 0.2, up: 0, yaw: 0.1}\n"), 4.0, 0.0);
+  ASSERT_EQ(a.commands.size(), b.commands.size());
+  for (std::size_t i = 0; i < a.commands.size(); ++i) {
+    ASSERT_EQ(a.commands[i].body_rate, b.commands[i].body_rate) << i;
+    ASSERT_EQ(a.commands[i].throttle, b.commands[i].throttle) << i;
+  }
+}
