@@ -38,6 +38,11 @@ corridor:
   drone_radius: 0.3
   # Ball around the seed always kept inside the shrunk corridor. (0, 1]
   seed_clearance: 0.1
+  # Each face is shrunk by drone_radius beyond the obstacle cells' cubes where the seed is far
+  # enough from them (drone_radius + seed_clearance), otherwise by what keeps seed_clearance
+  # around the seed, but never by less than this: a seed closer than seed_clearance + min_shrink
+  # to an obstacle cube gets no corridor. (0, drone_radius]
+  min_shrink: 0.1
   # Growth of the path segment's bounding box on each side (x, y, z). Obstacles are gathered
   # from exactly this box, whose faces also close the corridor. Each in (drone_radius +
   # seed_clearance, 10].

@@ -1,10 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "slopenav/planning/corridor_generator.hpp"
+#include "slopenav/planning/farthest_free_cell.hpp"
 #include "test_maps.hpp"
 
 using namespace slopenav;
@@ -55,59 +60,113 @@ bool ballTouchesOnlyFree(const DenseGridMap& map, const Vec3& p, double radius) 
   return true;
 }
 
+/// A 6 x 6 x 3 m Known Free window with one Occupied cell, the one containing p.
+DenseGridMap freeWithOneOccupiedCell(const Vec3& p) {
+  DenseGridMap map(Vec3i(-30, -30, 0), Vec3i(60, 60, 30), kRes);
+  map.fill(Occupancy::Free);
+  map.set(map.indexOf(p), Occupancy::Occupied);
+  map.updateDerived(0.3, 0.3);
+  return map;
+}
+
+/// Distance from p to the nearest cube of the cells centred at `centres`.
+double distanceToNearestCube(const std::vector<Vec3>& centres, const Vec3& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Vec3& q : centres) {
+    best = std::min(best, ((q - p).cwiseAbs() - Vec3::Constant(0.5 * kRes)).cwiseMax(0.0).norm());
+  }
+  return best;
+}
+
+/// Distance from the segment a -> b to the nearest of `points`.
+double distanceToSegment(const std::vector<Vec3>& points, const Vec3& a, const Vec3& b) {
+  double best = std::numeric_limits<double>::infinity();
+  const Vec3 d = b - a;
+  for (const Vec3& q : points) {
+    const double t = d.squaredNorm() > 0.0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * d - q).norm());
+  }
+  return best;
+}
+
 /// Checks every promise of an Ok corridor; returns the number of interior samples checked.
 int expectSafeCorridor(const DenseGridMap& map, const CorridorParams& params, const CorridorResult& r, Rng& rng) {
   const msgs::Corridor& c = r.corridor;
   const double h = 0.5 * kRes;
+  const auto extent = [h](const msgs::Halfspace& f) { return h * f.normal.cwiseAbs().sum(); };
   EXPECT_LE(static_cast<int>(c.faces.size()), params.max_faces);
   for (const auto& f : c.faces) EXPECT_NEAR(f.normal.norm(), 1.0, 1e-12);
   // The seed and its clearance ball are inside.
   EXPECT_TRUE(c.contains(r.seed, params.seed_clearance - 1e-9));
   EXPECT_GE(r.seed_margin, params.seed_clearance - 1e-9);
-  // Every obstacle cell of the window (not only of the local box) lies beyond some face by the
-  // drone's radius plus its cube's extent along that face's normal.
+  // Each face is shrunk, beyond its cells' extent, by the drone's radius where the seed's distance
+  // to the cut face leaves room for it, else by what keeps the seed's clearance; never below the floor.
+  EXPECT_GE(r.min_applied_shrink, params.min_shrink - 1e-9);
+  EXPECT_LE(r.min_applied_shrink, params.drone_radius + 1e-12);
+  EXPECT_EQ(r.cut_faces.size(), c.faces.size());
+  double smallest = std::numeric_limits<double>::infinity();
+  int reduced = 0;
+  for (std::size_t i = 0; i < c.faces.size() && i < r.cut_faces.size(); ++i) {
+    const msgs::Halfspace& cut = r.cut_faces[i];
+    EXPECT_EQ(cut.normal, c.faces[i].normal);
+    const double beyond_cells = cut.offset - c.faces[i].offset - extent(cut);
+    const double room = -cut.signedDistance(r.seed) - extent(cut) - params.seed_clearance;
+    EXPECT_NEAR(beyond_cells, std::min(params.drone_radius, room), 1e-9) << "face " << i;
+    EXPECT_GE(beyond_cells, params.min_shrink - 1e-9) << "face " << i;
+    smallest = std::min(smallest, beyond_cells);
+    reduced += beyond_cells < params.drone_radius - 1e-9;
+  }
+  EXPECT_NEAR(r.min_applied_shrink, smallest, 1e-9);
+  EXPECT_EQ(r.reduced_faces, reduced);
+  // No obstacle cell of the window (not only of the local box) has its centre strictly inside the
+  // un-shrunk polytope, and every one lies beyond a shrunk face by the face's own shrink beyond
+  // the cells' extent, hence by at least min_applied_shrink plus its cube's extent.
   std::vector<Vec3> obstacles;
   map.collectObstacleCells(map.windowBounds(), params.obstacle_cells, obstacles);
   for (const Vec3& q : obstacles) {
-    double best = -std::numeric_limits<double>::infinity();
-    for (const auto& f : c.faces) best = std::max(best, f.signedDistance(q) - h * f.normal.cwiseAbs().sum());
-    EXPECT_GE(best, params.drone_radius - 1e-9) << "obstacle point inside: " << q.transpose();
+    double beyond_cut = -std::numeric_limits<double>::infinity(), beyond_shrunk = beyond_cut;
+    for (std::size_t i = 0; i < c.faces.size() && i < r.cut_faces.size(); ++i) {
+      beyond_cut = std::max(beyond_cut, r.cut_faces[i].signedDistance(q));
+      beyond_shrunk = std::max(beyond_shrunk, c.faces[i].signedDistance(q) - extent(c.faces[i]));
+    }
+    EXPECT_GE(beyond_cut, -1e-9) << "obstacle point inside the cut polytope: " << q.transpose();
+    EXPECT_GE(beyond_shrunk, r.min_applied_shrink - 1e-9) << "obstacle point inside: " << q.transpose();
   }
-  // Every vertex is inside the window shrunk by the drone's radius.
+  // Every vertex is inside the window shrunk by min_applied_shrink and half a cell.
   const std::vector<Vec3> corners = vertices(c);
   EXPECT_GE(corners.size(), 4u);
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   const mapping::Box w = map.windowBounds();
+  const double window_shrink = r.min_applied_shrink + h - 1e-7;
   for (const Vec3& v : corners) {
-    EXPECT_TRUE(((v - w.min()).array() >= params.drone_radius - 1e-7).all()) << v.transpose();
-    EXPECT_TRUE(((w.max() - v).array() >= params.drone_radius - 1e-7).all()) << v.transpose();
+    EXPECT_TRUE(((v - w.min()).array() >= window_shrink).all()) << v.transpose();
+    EXPECT_TRUE(((w.max() - v).array() >= window_shrink).all()) << v.transpose();
     lo = lo.cwiseMin(v);
     hi = hi.cwiseMax(v);
   }
-  // Anywhere inside, the drone's ball touches only Known Free cells (frontiers suffice).
+  // Anywhere inside, a ball of radius min_applied_shrink touches only Known Free cells (frontiers
+  // suffice).
   int checked = 0;
   for (int attempt = 0; attempt < 400 && checked < 30; ++attempt) {
     const Vec3 p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()), rng.uniform(lo.z(), hi.z()));
     if (!c.contains(p)) continue;
     ++checked;
-    EXPECT_TRUE(ballTouchesOnlyFree(map, p, params.drone_radius)) << "at " << p.transpose();
+    EXPECT_TRUE(ballTouchesOnlyFree(map, p, r.min_applied_shrink)) << "at " << p.transpose();
   }
   return checked;
 }
 
 struct Outcomes {
-  int ok = 0, too_close = 0, other = 0, tightened = 0, rotated = 0;
+  int ok = 0, too_close = 0, other = 0, tightened = 0, rotated = 0, reduced = 0, full_by_rule = 0;
 };
 
 /// Random seeds and segments in random obstacle fields; checks each result against what the
-/// seed's distance to the obstacles allows.
+/// seed's distance to the obstacle cells' cubes allows.
 Outcomes runRandomCases(const CorridorParams& params, std::uint64_t seed, int maps, int per_map) {
   Rng rng(seed);
   CorridorGenerator generator(params);
   CorridorResult r;
   Outcomes out;
-  const double h = 0.5 * kRes;
-  const double min_gap = params.seed_clearance + params.drone_radius + h;  // along an axis
   for (int m = 0; m < maps; ++m) {
     DenseGridMap map = randomObstacleMap(rng, Vec3i(60, 60, 30), kRes, 25, 6, 6);
     map.updateDerived(0.3, 0.3);
@@ -119,27 +178,44 @@ Outcomes runRandomCases(const CorridorParams& params, std::uint64_t seed, int ma
       Vec3 end = seed_point + Vec3(rng.uniform(-2.5, 2.5), rng.uniform(-2.5, 2.5), rng.uniform(-1, 1));
       end = end.cwiseMax(Vec3(-2.9, -2.9, 0.1)).cwiseMin(Vec3(2.9, 2.9, 2.9));
       if (k % 7 == 0) end = seed_point;  // degenerate segments too
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const Vec3& q : obstacles) nearest = std::min(nearest, (q - seed_point).norm());
+      const double nearest = distanceToNearestCube(obstacles, seed_point);
 
       generator.generate(map, segmentPath(seed_point, end), seed_point, 7, r);
       EXPECT_EQ(r.seed, seed_point);
-      if (nearest < min_gap) {
+      // Exact: a corridor exists iff no cube is within clearance + floor (up to the face budget).
+      if (nearest < params.seed_clearance + params.min_shrink) {
         EXPECT_EQ(r.status, CorridorStatus::SeedTooCloseToObstacle) << nearest;
-      } else if (nearest >= std::sqrt(3.0) * min_gap) {
-        EXPECT_EQ(r.status, CorridorStatus::Ok) << toString(r.status) << " nearest " << nearest;
+      } else {
+        EXPECT_TRUE(r.ok() || r.status == CorridorStatus::FaceBudgetExceeded) << toString(r.status) << " " << nearest;
       }
       if (r.ok()) {
         ++out.ok;
         out.tightened += r.box_tightenings > 0;
         out.rotated += r.rotated_planes > 0;
+        out.reduced += r.reduced_faces > 0;
         EXPECT_EQ(r.corridor.stamp, 7);
         EXPECT_TRUE(r.drone_inside);
         EXPECT_GT(expectSafeCorridor(map, params, r, rng), 0);
+        // Honest reporting: a seed closer than clearance + radius to a cube gets a reduced face
+        // that lets the drone come at least as close to that cube as the seed is, minus clearance.
+        if (nearest < params.seed_clearance + params.drone_radius) {
+          EXPECT_GT(r.reduced_faces, 0);
+          EXPECT_LE(r.min_applied_shrink, nearest - params.seed_clearance + 1e-9);
+        }
+        // Where the path has room for the drone (every obstacle centre is clearance + radius +
+        // a cube's half diagonal from the segment), every face gets the full shrink (the old rule).
+        if (distanceToSegment(obstacles, seed_point, end) >=
+                params.seed_clearance + params.drone_radius + 0.5 * kRes * std::sqrt(3.0) &&
+            r.box_tightenings == 0) {
+          ++out.full_by_rule;
+          EXPECT_EQ(r.reduced_faces, 0);
+          EXPECT_DOUBLE_EQ(r.min_applied_shrink, params.drone_radius);
+        }
       } else if (r.status == CorridorStatus::SeedTooCloseToObstacle) {
         ++out.too_close;
-        EXPECT_TRUE(r.corridor.faces.empty());
-        EXPECT_LT(r.blocking_distance, params.seed_clearance + params.drone_radius + h * std::sqrt(3.0) + 1e-9);
+        EXPECT_TRUE(r.corridor.faces.empty() && r.cut_faces.empty());
+        EXPECT_LT(r.blocking_distance, params.seed_clearance + params.min_shrink);
+        EXPECT_NEAR(r.blocking_distance, distanceToNearestCube({r.blocking_point}, seed_point), 1e-12);
       } else {
         ++out.other;
         EXPECT_EQ(r.status, CorridorStatus::FaceBudgetExceeded) << toString(r.status);
@@ -158,6 +234,74 @@ TEST(CorridorGenerator, RandomFieldsKeepTheSeedClearAndEveryObstacleOut) {
   EXPECT_GT(out.ok, 250);
   EXPECT_GT(out.too_close, 10);
   EXPECT_GT(out.rotated, 10);  // the restrictive variant really turned planes
+  EXPECT_GT(out.reduced, 10);  // and seeds without room for the drone really got reduced faces
+  EXPECT_GT(out.full_by_rule, 50);
+}
+
+TEST(CorridorGenerator, NoInflationSeedsAtTheDronesSizeGetACorridor) {
+  // The paper's narrow-space setting: r_occ = r_unk = the drone's size. A No Inflation cell's
+  // centre is then more than 0.3 m from every obstacle centre, i.e. at least 0.255 m from every
+  // obstacle cube, short of the 0.4 m the full shrink needs but above the 0.2 m of clearance +
+  // min_shrink. A seed elsewhere in the cell may be as close as 0.17 m to a cube: only a cell
+  // diagonally (2, 2, 2) away can do that (any nearer cell would inflate the seed's cell), with
+  // the seed in the 1.5 % of its cell's volume facing it, so such failures are rare and each
+  // is printed. Seeds on the No Inflation path, with the path's visible end (FindFarestGrid) as
+  // the segment.
+  const CorridorParams params;
+  CorridorGenerator generator(params);
+  CorridorResult r;
+  Rng rng(505);
+  int cases = 0, ok = 0, reduced = 0, without_room = 0, centre_cases = 0, centre_ok = 0;
+  std::vector<std::string> failures;
+  for (int m = 0; m < 24; ++m) {
+    DenseGridMap map = randomObstacleMap(rng, Vec3i(60, 60, 30), kRes, 40, 8, 8);
+    map.updateDerived(0.3, 0.3);
+    std::vector<Vec3> obstacles;
+    map.collectObstacleCells(map.windowBounds(), params.obstacle_cells, obstacles);
+    for (int k = 0; k < 120; ++k) {
+      const Vec3 drone(rng.uniform(-2.4, 2.4), rng.uniform(-2.4, 2.4), rng.uniform(0.6, 2.4));
+      const Vec3i cell = map.indexOf(drone);
+      if (map.inflation(cell) != mapping::Inflation::None) continue;
+      const Vec3 target = drone + Vec3(rng.uniform(-2.5, 2.5), rng.uniform(-2.5, 2.5), rng.uniform(-1, 1));
+      // A seed anywhere in its cell, and one at the cell's centre (a BFS escape's p_s).
+      for (const Vec3& seed : {drone, map.centerOf(cell)}) {
+        const Vec3 end = findFarthestFreeCell(map, seed, target).end;
+        generator.generate(map, segmentPath(seed, end), seed, 0, r);
+        const bool at_centre = seed == map.centerOf(cell);
+        ++(at_centre ? centre_cases : cases);
+        // Without room for the drone's full shrink: no corridor under the old, fixed shrink.
+        const double nearest = distanceToNearestCube(obstacles, seed);
+        without_room += nearest < params.seed_clearance + params.drone_radius;
+        if (r.ok()) {
+          ++(at_centre ? centre_ok : ok);
+          reduced += r.reduced_faces > 0;
+          EXPECT_GT(expectSafeCorridor(map, params, r, rng), 0);
+          EXPECT_LE(r.min_applied_shrink, nearest - params.seed_clearance + 1e-9);
+          continue;
+        }
+        // Every failure is the seed's cube distance, the only reason left, from a diagonal cell.
+        EXPECT_EQ(r.status, CorridorStatus::SeedTooCloseToObstacle) << toString(r.status);
+        EXPECT_LT(nearest, params.seed_clearance + params.min_shrink);
+        EXPECT_EQ((map.indexOf(r.blocking_point) - cell).cwiseAbs(), Vec3i::Constant(2));
+        const Vec3i offset = map.indexOf(r.blocking_point) - cell;
+        const Vec3 in_cell = (seed - map.centerOf(cell)) / kRes;
+        std::ostringstream why;
+        why << toString(r.status) << ": cube " << r.blocking_distance << " m away, cell offset ("
+            << offset.transpose() << "), seed at (" << in_cell.transpose() << ") cells from its cell's centre";
+        failures.push_back(why.str());
+      }
+    }
+  }
+  for (const std::string& f : failures) std::printf("  no corridor: %s\n", f.c_str());
+  std::printf(
+      "  %d of %d seeds in No Inflation cells got a corridor, %d of %d at cell centres; %d of all these seeds had no "
+      "room for the full shrink, %d corridors have reduced faces\n",
+      ok, cases, centre_ok, centre_cases, without_room, reduced);
+  ASSERT_GT(cases, 1500);
+  EXPECT_GE(ok, 0.99 * cases);
+  EXPECT_EQ(centre_ok, centre_cases);  // a cell centre is at least 0.255 m from any obstacle cube
+  EXPECT_GT(without_room, cases / 2);  // the seeds the fixed shrink failed, really exercised
+  EXPECT_GE(reduced, without_room - (cases - ok));
 }
 
 TEST(CorridorGenerator, AllUnknownCellsGiveASafeCorridorToo) {
@@ -262,13 +406,22 @@ TEST(CorridorGenerator, FailuresReportTheirReason) {
   CorridorResult r;
   const double nan = std::numeric_limits<double>::quiet_NaN();
 
-  // An obstacle cell 0.3 m from the seed: closer than clearance + radius + half a cell.
-  const Vec3 seed(0.05, 0.05, 1.55);
+  // An obstacle cell whose cube is 0.15 m from the seed: closer than clearance + min_shrink.
+  const Vec3 seed(0.15, 0.05, 1.55);
   generator.generate(map, segmentPath(seed, seed + Vec3(-1, 0, 0)), seed, 0, r);
   EXPECT_EQ(r.status, CorridorStatus::SeedTooCloseToObstacle);
   EXPECT_NEAR((r.blocking_point - Vec3(0.35, 0.05, 1.55)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(r.blocking_distance, 0.3, 1e-12);
+  EXPECT_NEAR(r.blocking_distance, 0.15, 1e-12);
   EXPECT_TRUE(r.corridor.faces.empty());
+  // 0.1 m further its cube is 0.25 m away: no room for the drone's 0.3 m, but a corridor whose
+  // face towards it keeps the drone 0.15 m (0.25 minus the clearance) from the cube.
+  const Vec3 roomier(0.05, 0.05, 1.55);
+  generator.generate(map, segmentPath(roomier, roomier + Vec3(-1, 0, 0)), roomier, 0, r);
+  ASSERT_EQ(r.status, CorridorStatus::Ok);
+  EXPECT_EQ(r.reduced_faces, 1);
+  EXPECT_NEAR(r.min_applied_shrink, 0.15, 1e-12);
+  EXPECT_FALSE(r.corridor.contains(Vec3(0.3 - 0.15 + 1e-9, 0.05, 1.55)));
+  EXPECT_TRUE(r.corridor.contains(Vec3(0.3 - 0.15 - 1e-9, 0.05, 1.55)));
 
   generator.generate(map, segmentPath(Vec3(nan, 0, 1), Vec3(1, 0, 1)), Vec3(0, 0, 1), 0, r);
   EXPECT_EQ(r.status, CorridorStatus::InvalidInput);
@@ -290,23 +443,34 @@ TEST(CorridorGenerator, FailuresReportTheirReason) {
   generator.generate(map, segmentPath(edge_seed, edge_seed + Vec3(1, 0, 0)), edge_seed, 0, r);
   EXPECT_EQ(r.status, CorridorStatus::SeedNearBoundary);
 
-  // No face left for a point diagonal to the seed, closer along every axis than the seed's ball.
+  // No face left for a point diagonal to the seed, too close along every axis for a box face
+  // (0.2 - 0.05 - 0.1 m of room < min_shrink) but 0.26 m from the seed: a plane could cut it.
   CorridorParams box_only;
   box_only.max_faces = 6;
   CorridorGenerator boxes(box_only);
   const Vec3 s(-1.55, -1.55, 1.55);
-  DenseGridMap corner(Vec3i(-30, -30, 0), Vec3i(60, 60, 30), kRes);
-  corner.fill(Occupancy::Free);
-  corner.set(corner.indexOf(s + Vec3(0.4, 0.4, 0.4)), Occupancy::Occupied);
-  corner.updateDerived(0.3, 0.3);
+  const DenseGridMap corner = freeWithOneOccupiedCell(s + Vec3(0.2, 0.2, 0.2));
   boxes.generate(corner, segmentPath(s, s + Vec3(1, 0, 0)), s, 0, r);
   EXPECT_EQ(r.status, CorridorStatus::FaceBudgetExceeded);
-  // With one plane allowed the same point is cut.
+  EXPECT_NEAR(r.blocking_distance, 0.15 * std::sqrt(3.0), 1e-12);
+  // With one plane allowed the same point is cut, by the plane facing it from the segment (normal
+  // (0, 1, 1) / sqrt(2)), which has 0.3 / sqrt(2) - 0.1 m of room at the seed.
   CorridorParams one_plane;
   one_plane.max_faces = 7;
   CorridorGenerator planes(one_plane);
   planes.generate(corner, segmentPath(s, s + Vec3(1, 0, 0)), s, 0, r);
-  EXPECT_EQ(r.status, CorridorStatus::Ok);
+  ASSERT_EQ(r.status, CorridorStatus::Ok);
+  ASSERT_EQ(r.obstacle_planes, 1);
+  EXPECT_NEAR((r.corridor.faces[6].normal - Vec3(0, 1, 1).normalized()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(r.min_applied_shrink, 0.3 / std::sqrt(2.0) - 0.1, 1e-12);
+  EXPECT_TRUE(r.corridor.contains(s + Vec3(1, 0, 0), one_plane.seed_clearance - 1e-9));  // the whole segment
+  // A point 0.4 m along each axis leaves a box face room (0.25 m): the face budget is kept, with
+  // the face's shrink reduced to that room.
+  const DenseGridMap far_corner = freeWithOneOccupiedCell(s + Vec3(0.4, 0.4, 0.4));
+  boxes.generate(far_corner, segmentPath(s, s + Vec3(1, 0, 0)), s, 0, r);
+  ASSERT_EQ(r.status, CorridorStatus::Ok);
+  EXPECT_EQ(r.box_tightenings, 1);
+  EXPECT_NEAR(r.min_applied_shrink, 0.25, 1e-12);
 }
 
 TEST(CorridorGenerator, IsDeterministic) {
@@ -342,5 +506,11 @@ TEST(CorridorGenerator, RejectsParametersThatCannotWork) {
   EXPECT_THROW(CorridorGenerator{p}, std::invalid_argument);
   p = {};
   p.seed_clearance = 0.0;
+  EXPECT_THROW(CorridorGenerator{p}, std::invalid_argument);
+  p = {};
+  p.min_shrink = 0.0;  // a face could touch the obstacle cells
+  EXPECT_THROW(CorridorGenerator{p}, std::invalid_argument);
+  p = {};
+  p.min_shrink = 0.35;  // more than the full shrink
   EXPECT_THROW(CorridorGenerator{p}, std::invalid_argument);
 }

@@ -48,6 +48,7 @@ TEST(PlannerConfig, ShippedFileStatesTheDefaults) {
   EXPECT_DOUBLE_EQ(file.path_search.escape_speed, defaults.path_search.escape_speed);
   EXPECT_DOUBLE_EQ(file.corridor.drone_radius, defaults.corridor.drone_radius);
   EXPECT_DOUBLE_EQ(file.corridor.seed_clearance, defaults.corridor.seed_clearance);
+  EXPECT_DOUBLE_EQ(file.corridor.min_shrink, defaults.corridor.min_shrink);
   EXPECT_EQ(file.corridor.box_margin, defaults.corridor.box_margin);
   EXPECT_EQ(file.corridor.max_faces, defaults.corridor.max_faces);
   EXPECT_EQ(file.corridor.obstacle_cells, defaults.corridor.obstacle_cells);
@@ -57,12 +58,13 @@ TEST(PlannerConfig, ReadsOverrides) {
   const PlannerConfig c = parse(
       "joystick: {max_yaw_rate_deg: 90, gain_levels: [1, 2, 3]}\n"
       "path_search: {connectivity: 6}\n"
-      "corridor: {obstacle_cells: occupied_and_unknown, max_faces: 12}\n");
+      "corridor: {obstacle_cells: occupied_and_unknown, max_faces: 12, min_shrink: 0.05}\n");
   EXPECT_NEAR(c.joystick.max_yaw_rate, kPi / 2, 1e-12);
   EXPECT_EQ(c.joystick.gain_levels[2], 3.0);
   EXPECT_EQ(c.path_search.connectivity, 6);
   EXPECT_EQ(c.corridor.obstacle_cells, mapping::ObstacleCells::OccupiedAndUnknown);
   EXPECT_EQ(c.corridor.max_faces, 12);
+  EXPECT_DOUBLE_EQ(c.corridor.min_shrink, 0.05);
 }
 
 TEST(PlannerConfig, RejectsValuesThatWouldBreakThePlanner) {
@@ -74,5 +76,7 @@ TEST(PlannerConfig, RejectsValuesThatWouldBreakThePlanner) {
   expectConfigError([] { parse("corridor: {max_faces: 5}\n"); }, {"corridor.max_faces"});
   expectConfigError([] { parse("corridor: {box_margin: [1.5, 0.3, 1.0]}\n"); }, {"corridor.box_margin", "seed"});
   expectConfigError([] { parse("corridor: {obstacle_cells: everything}\n"); }, {"corridor.obstacle_cells"});
+  expectConfigError([] { parse("corridor: {min_shrink: 0}\n"); }, {"corridor.min_shrink"});
+  expectConfigError([] { parse("corridor: {min_shrink: 0.4}\n"); }, {"corridor.min_shrink", "drone_radius"});
   expectConfigError([] { parse("corridor: {drone_size: 0.3}\n"); }, {"corridor.drone_size", "unknown key"});
 }

@@ -19,6 +19,10 @@ int main(int argc, char** argv) {
   app.add_option("--problems-per-stage", options.problems_per_stage)->check(CLI::Range(1, 10000));
   app.add_option("--repetitions", repetitions, "timed calls per problem")->check(CLI::Range(1, 10000));
   app.add_option("--planner-config", config_file, "planner.yaml")->check(CLI::ExistingFile);
+  app.add_option("--r-occ", options.r_occ, "inflation radius of Occupied cells, m (the field's 0.9)")
+      ->check(CLI::Range(0.0, 3.0));
+  app.add_option("--r-unk", options.r_unk, "inflation radius of Unknown cells, m (the field's 0.9)")
+      ->check(CLI::Range(0.0, 3.0));
   CLI11_PARSE(app, argc, argv);
   try {
     const auto config = slopenav::planning::PlannerConfig::load(config_file);

@@ -1,5 +1,6 @@
 #include "plan_frontend_bench.hpp"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
@@ -92,7 +93,8 @@ nlohmann::json benchFrontend(const std::vector<FrontendProblem>& problems, const
   std::map<std::string, int> path_status;
   int start_escapes = 0, goal_relocations = 0, goal_truncations = 0;
   CorridorTimes frontier, unknown;
-  std::vector<double> rotated, tightened;
+  std::vector<double> rotated, tightened, min_applied_shrink;
+  int reduced_corridors = 0;
 
   const auto timeCorridor = [&](const FrontendProblem& p, ObstacleCells which, CorridorTimes& out) {
     CollectTimingMap map(*p.map);
@@ -126,6 +128,10 @@ nlohmann::json benchFrontend(const std::vector<FrontendProblem>& problems, const
     timeCorridor(p, ObstacleCells::OccupiedAndFrontier, frontier);  // last: `sfc` keeps this one
     rotated.push_back(sfc.rotated_planes);
     tightened.push_back(sfc.box_tightenings);
+    if (sfc.ok()) {
+      min_applied_shrink.push_back(sfc.min_applied_shrink);
+      reduced_corridors += sfc.reduced_faces > 0;
+    }
   }
 
   nlohmann::json j;
@@ -150,6 +156,13 @@ nlohmann::json benchFrontend(const std::vector<FrontendProblem>& problems, const
   j["sfc_faces_median"] = median(frontier.faces);
   j["sfc_rotated_planes_mean"] = mean(rotated);
   j["sfc_box_tightenings_mean"] = mean(tightened);
+  // How close the corridors let the drone come to an obstacle cube (the drone's radius unless a
+  // face had to be reduced because the seed was closer than that).
+  j["sfc_reduced_corridors"] = reduced_corridors;
+  if (!min_applied_shrink.empty()) {
+    j["sfc_min_applied_shrink_median"] = median(min_applied_shrink);
+    j["sfc_min_applied_shrink_min"] = *std::min_element(min_applied_shrink.begin(), min_applied_shrink.end());
+  }
   j["sfc_status"] = frontier.status;
   j["sfc_status_all_unknown"] = unknown.status;
   return j;
@@ -161,6 +174,8 @@ nlohmann::json benchFrontendSynthetic(const planning::PlannerConfig& config, con
   nlohmann::json j = benchFrontend(flight.problems(), config, repetitions);
   j["flight"] = flight.describe();
   j["flight"]["seed"] = options.seed;
+  j["flight"]["r_occ_m"] = options.r_occ;
+  j["flight"]["r_unk_m"] = options.r_unk;
   return j;
 }
 
