@@ -40,6 +40,13 @@ TEST(PlaneFit, RecoversAPlaneAndRejectsWhatIsNotOne) {
   std::vector<Vec3f> line;
   for (int i = 0; i < 5; ++i) line.push_back(Vec3f(0.2f * i, 0.1f * i, 1.0f));
   EXPECT_FALSE(fitPlane(line.data(), 5, 0.1).has_value());
+  // A strip 1 m long and 3 cm wide (one scan line across distant ground, with range noise) fixes
+  // its line but not the normal around it: no plane either.
+  std::vector<Vec3f> strip;
+  for (int i = 0; i < 5; ++i) {
+    strip.push_back((Vec3(1, 2, 3) + (0.25 * i - 0.5) * u + 0.015 * rng.uniform(-1, 1) * v).cast<float>());
+  }
+  EXPECT_FALSE(fitPlane(strip.data(), 5, 0.1).has_value());
 }
 
 TEST(VoxelDownsampler, KeepsThePointNearestEachVoxelCentreLikeBruteForce) {
