@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
 
 #include "slopenav/nav/navigation_stack.hpp"
@@ -13,11 +14,16 @@ namespace {
 
 const std::filesystem::path kConfig = SLOPENAV_CONFIG_DIR;
 
-// A hovering start in the open with the pilot's sticks centred, unless a segment says otherwise.
-sim::Scenario openField(const std::string& segments = "") {
-  const auto file = std::filesystem::temp_directory_path() / "nav_test_open.yaml";
+// A hovering start in a yard with the pilot's sticks centred, unless a segment says otherwise.
+// Boxes stand on every side, turned differently, so that the LiDAR sees faces along every axis:
+// over flat ground with only one face in view, LiDAR odometry has nothing to fix the other
+// horizontal axis (a degenerate view, where no LIO can hold a position).
+sim::Scenario boxYard(const std::string& segments = "", bool only_one_box = false) {
+  // One file per test: ctest runs tests in parallel processes.
+  const auto file = std::filesystem::temp_directory_path() /
+                    (std::string("nav_test_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml");
   std::ofstream(file) << R"(
-description: "test: open field"
+description: "test: a yard of boxes"
 seed: 3
 duration_s: 30
 start: {position: [0, 0, 1.5], yaw_deg: 0}
@@ -25,14 +31,18 @@ world:
   terrain: {min_xy: [-30, -30], max_xy: [30, 30], inclination_deg: 0, roughness_m: 0.02, cell_m: 1.0}
   boxes:
     - {position: [6, 0], size_m: [1, 4, 3]}
-pilot:
+)" << (only_one_box ? "" : R"(    - {position: [-5, 3], size_m: [1.5, 1.5, 3], yaw_deg: 30}
+    - {position: [1, 6], size_m: [3, 1, 3], yaw_deg: -15}
+    - {position: [-2, -6], size_m: [2, 1, 3], yaw_deg: 50}
+    - {position: [3, -5], size_m: [1, 1, 4], yaw_deg: 10}
+)") << R"(pilot:
   waypoints: [{p: [0, 0, 1.5], hold_s: 100}]
 )" << segments;
   return sim::Scenario::load(file);
 }
 
 // What happened in a closed-loop run, and the faults to inject into the drone's inputs.
-struct Run {
+struct ClosedLoopRun {
   std::function<bool(TimeNs)> drop_lidar = [](TimeNs) { return false; };
   std::function<bool(TimeNs)> drop_imu = [](TimeNs) { return false; };
   std::function<void(msgs::JoystickCommand&, TimeNs)> edit_joystick = [](msgs::JoystickCommand&, TimeNs) {};
@@ -89,16 +99,13 @@ struct Run {
   }
 };
 
-const control::ControllerConfig& controllerConfig() {
-  static const control::ControllerConfig c = nav::NavConfig::load(kConfig).controller;
-  return c;
-}
+control::ControllerConfig controllerConfig() { return nav::NavConfig::load(kConfig).controller; }
 
 }  // namespace
 
 TEST(NavigationStack, HoldsAHoverWithCentredSticks) {
-  Run run;
-  run.fly(openField(), 8.0, 3.0);
+  ClosedLoopRun run;
+  run.fly(boxYard(), 8.0, 3.0);
   EXPECT_EQ(run.contacts, 0u);
   EXPECT_LT((run.end - run.start).norm(), 0.5);
   EXPECT_LT(run.max_speed_after, 0.3);
@@ -106,22 +113,22 @@ TEST(NavigationStack, HoldsAHoverWithCentredSticks) {
 }
 
 TEST(NavigationStack, LidarDropoutBrakesHoldsAndRecovers) {
-  Run run;
+  ClosedLoopRun run;
   run.drop_lidar = [](TimeNs t) { return t > fromSeconds(4.0) && t < fromSeconds(5.5); };
   // The pilot pushes forward the whole time: the drone must stop while blind.
-  run.fly(openField("  segments:\n    - {start_s: 2, duration_s: 6, forward: 0.4, left: 0, up: 0, yaw: 0}\n"), 8.0, 0.0);
+  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 6, forward: 0.4, left: 0, up: 0, yaw: 0}\n"), 8.0, 0.0);
   EXPECT_GE(run.episodes(FallbackCause::StaleMap), 1u);
   EXPECT_EQ(run.contacts, 0u);
   run.expectBoundedCommands(controllerConfig());
 }
 
 TEST(NavigationStack, InvalidAndLostJoystickBrake) {
-  Run run;
+  ClosedLoopRun run;
   run.edit_joystick = [](msgs::JoystickCommand& j, TimeNs t) {
     if (t > fromSeconds(4.0) && t < fromSeconds(4.5)) j.forward = std::nan("");
     if (t > fromSeconds(6.0)) j.stamp = fromSeconds(6.0);  // the link is lost: the last command ages
   };
-  run.fly(openField("  segments:\n    - {start_s: 2, duration_s: 8, forward: 0.4, left: 0, up: 0, yaw: 0}\n"), 9.0, 0.0);
+  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 8, forward: 0.4, left: 0, up: 0, yaw: 0}\n"), 9.0, 0.0);
   EXPECT_GE(run.episodes(FallbackCause::InvalidJoystick), 1u);
   EXPECT_GE(run.episodes(FallbackCause::StaleJoystick), 1u);
   EXPECT_EQ(run.contacts, 0u);
@@ -129,37 +136,45 @@ TEST(NavigationStack, InvalidAndLostJoystickBrake) {
 }
 
 TEST(NavigationStack, ImuGapIsSurvived) {
-  Run run;
+  ClosedLoopRun run;
   run.drop_imu = [](TimeNs t) { return t > fromSeconds(4.0) && t < fromSeconds(4.15); };
-  run.fly(openField(), 7.0, 5.0);
+  run.fly(boxYard(), 7.0, 5.0);
   EXPECT_EQ(run.contacts, 0u);
   EXPECT_LT(run.max_speed_after, 0.5);
   run.expectBoundedCommands(controllerConfig());
 }
 
 TEST(NavigationStack, PushedTowardABoxStopsBeforeIt) {
-  Run run;
-  run.fly(openField("  segments:\n    - {start_s: 2, duration_s: 10, forward: 1.0, left: 0, up: 0, yaw: 0}\n"), 12.0, 0.0);
+  ClosedLoopRun run;
+  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 10, forward: 1.0, left: 0, up: 0, yaw: 0}\n"), 12.0, 0.0);
   EXPECT_EQ(run.contacts, 0u);
   EXPECT_LT(run.end.x(), 5.5 - 0.3);  // the box's face is at x = 5.5
   EXPECT_GT(run.end.x(), 2.0);        // and it did fly toward it
 }
 
 TEST(NavigationStack, GroundTruthSwitchIsStamped) {
-  Run run;
+  ClosedLoopRun run;
   run.ground_truth = true;
-  run.fly(openField(), 4.0, 2.0);
+  run.fly(boxYard(), 4.0, 2.0);
   EXPECT_EQ(run.odometry_source, msgs::OdometrySource::GroundTruth);
   EXPECT_EQ(run.contacts, 0u);
 }
 
 TEST(NavigationStack, SameSeedSameCommands) {
-  Run a, b;
-  a.fly(openField("  segments:\n    - {start_s: 1, duration_s: 3, forward: 0.5, left: 0.2, up: 0, yaw: 0.1}\n"), 4.0, 0.0);
-  b.fly(openField("  segments:\n    - {start_s: 1, duration_s: 3, forward: 0.5, left: 0.2, up: 0, yaw: 0.1}\n"), 4.0, 0.0);
+  ClosedLoopRun a, b;
+  a.fly(boxYard("  segments:\n    - {start_s: 1, duration_s: 3, forward: 0.5, left: 0.2, up: 0, yaw: 0.1}\n"), 4.0, 0.0);
+  b.fly(boxYard("  segments:\n    - {start_s: 1, duration_s: 3, forward: 0.5, left: 0.2, up: 0, yaw: 0.1}\n"), 4.0, 0.0);
   ASSERT_EQ(a.commands.size(), b.commands.size());
   for (std::size_t i = 0; i < a.commands.size(); ++i) {
     ASSERT_EQ(a.commands[i].body_rate, b.commands[i].body_rate) << i;
     ASSERT_EQ(a.commands[i].throttle, b.commands[i].throttle) << i;
   }
+}
+
+TEST(NavigationStack, ADegenerateViewIsReported) {
+  // Flat ground seen beyond 12 m (the -7 degree lower edge of the field of view) and one box face:
+  // nothing fixes the sideways axis, and the LIO must say so rather than fly on a guess.
+  ClosedLoopRun run;
+  run.fly(boxYard("", /*only_one_box=*/true), 3.0, 0.0);
+  EXPECT_GE(run.episodes(FallbackCause::LioDegenerate), 1u);
 }
