@@ -22,7 +22,7 @@ mpc:
   corridor_face_capacity: 20   # corridor rows per step kept in the QP (grows if exceeded), [1, 1000]
   recovery_steps: 10           # steps over which a relaxed corridor tightens back, [1, 1000]
   recovery_margin_m: 0.05      # extra allowance of a relaxed corridor row, m, [0, 1]
-  command_lookahead_s: 0.1     # the setpoint is the prediction this far ahead, s, [0, N dt]
+  command_lookahead_s: 0.1     # the throttle's vertical acceleration is the plan's this far ahead, s, [0, N dt]
 
 solver:                        # the ADMM QP solver (docs/qp.md)
   rho: 0.1                     # initial step size, in [rho_min, rho_max]
@@ -61,3 +61,11 @@ fallback:
   odometry_timeout_s: 0.05     # older odometry is stale, s, (0, 10]
   plan_timeout_s: 0.3          # older path or corridor is stale, s, (0, 10]
   level_gain: 4.0              # attitude levelling rate without a state estimate, 1/s, (0, 100]
+
+brake:                         # the last-resort brake without corridor or solver (docs/control.md)
+  acceleration_time_constant_s: 0.1   # tau_a at rest, s, [0.01, 1]: acceleration noise / tau_a becomes jerk noise
+  velocity_time_constant_s: 0.4       # tau_v at rest, s, [0.04, 10], >= 4 tau_a (4: critically damped)
+  speed_scale_mps: 2.0                # both shrink as 1 / (1 + |v| / this): at the limits when fast, m/s, (0, 100]
+  position_time_constant_s: 2.0       # tau_p of the weak hold towards the stop point, s, [0.1, 100], >= 2 tau_v
+  max_hold_speed_mps: 0.5             # fastest the hold may ask for, m/s, [0, 5]
+  hold_settle_speed_mps: 0.1          # the hold point is fixed once slower than this, m/s, (0, 5]

@@ -65,21 +65,6 @@ KinematicState BrakingProfile::stateAt(double t) const {
   return s;
 }
 
-Vec3 BrakingProfile::jerkAt(double t) const {
-  Vec3 jerk = Vec3::Zero();
-  for (int axis = 0; axis < 3; ++axis) {
-    double elapsed = 0.0;
-    for (const Phase& phase : plans_[static_cast<std::size_t>(axis)]) {
-      if (t < elapsed + phase.duration) {
-        jerk[axis] = phase.jerk;
-        break;
-      }
-      elapsed += phase.duration;
-    }
-  }
-  return jerk;
-}
-
 double BrakingProfile::duration() const {
   double longest = 0.0;
   for (const AxisPlan& plan : plans_) {

@@ -74,6 +74,7 @@ ControllerConfig ControllerConfig::fromYaml(const ConfigNode& root) {
   }
   if (const auto flatness = root.optionalChild("flatness")) c.flatness = FlatnessConfig::fromYaml(*flatness);
   if (const auto fallback = root.optionalChild("fallback")) c.fallback = FallbackConfig::fromYaml(*fallback);
+  if (const auto brake = root.optionalChild("brake")) c.brake = BrakeLawConfig::fromYaml(*brake);
   return c;
 }
 

@@ -25,8 +25,9 @@ FlatnessConfig FlatnessConfig::fromYaml(const ConfigNode& node) {
 }
 
 FlatnessCommand bodyRatesFromFlatOutputs(const Vec3& acceleration, const Vec3& jerk, double yaw_reference,
-                                         double yaw, const FlatnessConfig& config, TimeNs stamp) {
+                                         const Quat& attitude, const FlatnessConfig& config, TimeNs stamp) {
   FlatnessCommand out;
+  const double yaw = yawOf(attitude);
   out.command.stamp = stamp;
   Vec3 t = acceleration + Vec3(0.0, 0.0, kGravity);
   if (t.z() < config.min_vertical_acceleration) {
@@ -55,7 +56,9 @@ FlatnessCommand bodyRatesFromFlatOutputs(const Vec3& acceleration, const Vec3& j
     rate.z() = std::copysign(config.max_yaw_rate, rate.z());
     out.rate_clamped = true;
   }
-  const double throttle = config.throttleCoefficient() * thrust;
+  // Eq. 14 along the actual thrust axis (see the header): the planned vertical part of t.
+  const double actual_vertical = std::max((attitude * Vec3::UnitZ()).z(), std::cos(config.max_tilt));
+  const double throttle = config.throttleCoefficient() * t.z() / actual_vertical;
   out.command.throttle = std::clamp(throttle, config.throttle_min, config.throttle_max);
   out.throttle_clamped = out.command.throttle != throttle;
   out.command.body_rate = rate;

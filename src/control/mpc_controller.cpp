@@ -75,7 +75,8 @@ bool sameFaces(const std::vector<msgs::Halfspace>& a, const std::vector<msgs::Ha
 
 }  // namespace
 
-MpcController::MpcController(const ControllerConfig& config) : config_(config) {
+MpcController::MpcController(const ControllerConfig& config)
+    : config_(config), brake_law_(config_.brake, config_.mpc.limits) {
   config_.mpc.solver.validate();
   const int N = config_.mpc.horizon_steps;
   problem_ = std::make_unique<MpcProblem>(config_.mpc, config_.mpc.corridor_face_capacity);
@@ -111,6 +112,7 @@ void MpcController::beginCommand(TimeNs now) {
   command_.sampling = ReferenceSampling{};
   command_.acceleration_setpoint.setZero();
   command_.jerk_setpoint.setZero();
+  command_.hold_point.setZero();
   command_.has_prediction = false;
 }
 
@@ -143,6 +145,7 @@ const Command& MpcController::track(const msgs::Odometry& odom, const msgs::Refe
     last_valid_corridor_.faces.assign(corridor.faces.begin(), corridor.faces.end());
   }
   has_last_valid_ = true;
+  endBrakeEpisode();
   command_.mode = CommandMode::Tracking;
   commandFromSolution(x0, odom, path.yaw_reference, now);
   return command_;
@@ -160,18 +163,31 @@ const Command& MpcController::brakeFrom(const msgs::Odometry& odom, const msgs::
   if (!after_failed_solve) beginCommand(now);
   command_.cause = cause;
   const KinematicState x0 = stateOf(odom);
+  // The hold point: where the braking stops, re-predicted at every tick while the drone still moves
+  // (so the vehicle's own lag is made up for), fixed once it is slower than hold_settle_speed.
+  // Re-anchoring it at rest on every noisy estimate would let it wander and drift with the wind.
+  if (!has_hold_point_ || isStale(last_brake_stamp_, now, config_.fallback.plan_timeout)) endBrakeEpisode();
+  last_brake_stamp_ = now;
+  const bool fix_hold = x0.velocity.norm() < config_.brake.hold_settle_speed;
   if (try_corridor && corridor != nullptr && validCorridor(*corridor)) {
-    // Hold at the point where a straight stop would end; the corridor rows keep it inside.
-    const BrakingProfile stop(x0, config_.mpc.limits);
-    const Vec3 hold = stop.stateAt(stop.duration()).position;
+    // Hold where a straight maximal stop ends; the corridor rows keep the plan inside.
+    Vec3 hold = hold_point_;
+    if (!hold_point_fixed_) {
+      const BrakingProfile stop(x0, config_.mpc.limits);
+      hold = stop.stateAt(stop.duration()).position;
+    }
     std::fill(command_.references.begin(), command_.references.end(), hold);
     if (solveMpc(x0, corridor->faces, odom.stamp)) {
+      hold_point_ = hold;
+      has_hold_point_ = true;
+      hold_point_fixed_ = hold_point_fixed_ || fix_hold;
+      command_.hold_point = hold;
       command_.mode = CommandMode::BrakeInCorridor;
       commandFromSolution(x0, odom, yawOf(odom.orientation), now);
       return command_;
     }
   }
-  return jerkLimitedBrake(x0, odom, cause, now);
+  return jerkLimitedBrake(x0, odom, cause, now, fix_hold);
 }
 
 void MpcController::ensureCapacity(std::size_t faces) {
@@ -220,9 +236,9 @@ bool MpcController::violatesAtStart(const KinematicState& x0) const {
 }
 
 void MpcController::computeRelaxation(const KinematicState& x0) {
-  // A stop that the QP's own model can fly: the closed-form brake, discretised with step-constant
-  // jerks (each the mean jerk of the exact profile over its step, so within the jerk limit, and
-  // matching the profile's acceleration at every step), then, once the profile is at rest, a
+  // A stop that the QP's own model can fly: the closed-form maximal stop, discretised with
+  // step-constant jerks (each the mean jerk of the exact profile over its step, so within the jerk
+  // limit, and matching the profile's acceleration at every step), then, once the profile is at rest, a
   // two-step dead-beat that removes the small velocity the discretisation leaves. Relaxing every
   // row just enough to admit this stop keeps the QP feasible whatever the initial state.
   const int N = config_.mpc.horizon_steps;
@@ -338,44 +354,71 @@ void MpcController::commandFromSolution(const KinematicState& x0, const msgs::Od
   problem_->predict(x0, jerks, command_.predicted);
   for (int k = 0; k < N; ++k) command_.jerks[static_cast<std::size_t>(k)] = jerks.segment<3>(3 * k);
   command_.has_prediction = true;
-  // The setpoint: the prediction at the look-ahead past the odometry stamp (so the odometry's age
-  // is made up for), on the exact piecewise-cubic trajectory.
-  const double tau = std::clamp(toSeconds(now - odom.stamp) + config_.mpc.command_lookahead, 0.0, N * dt);
-  const int step = std::min(static_cast<int>(tau / dt), N - 1);
-  const Vec3 jerk = command_.jerks[static_cast<std::size_t>(step)];
-  const KinematicState at = advance(command_.predicted[static_cast<std::size_t>(step)], jerk, tau - step * dt);
-  command_.acceleration_setpoint = at.acceleration;
+  // The plan is read at the present (the odometry stamp plus its age) for the attitude, and
+  // command_lookahead later for the thrust (see sendFlatOutputs), on the exact piecewise-cubic
+  // prediction.
+  const double horizon = N * dt;
+  const double age = std::clamp(toSeconds(now - odom.stamp), 0.0, horizon);
+  const auto step_at = [&](double t) { return static_cast<std::size_t>(std::min(static_cast<int>(t / dt), N - 1)); };
+  const auto plan_at = [&](double t) {
+    const std::size_t k = step_at(t);
+    return advance(command_.predicted[k], command_.jerks[k], t - static_cast<double>(k) * dt);
+  };
+  const double ahead = std::min(age + config_.mpc.command_lookahead, horizon);
+  sendFlatOutputs(plan_at(age), command_.jerks[step_at(age)], plan_at(ahead).acceleration.z(), yaw_reference, odom,
+                  now);
+}
+
+void MpcController::sendFlatOutputs(const KinematicState& present, const Vec3& jerk, double vertical_acceleration_ahead,
+                                    double yaw_reference, const msgs::Odometry& odom, TimeNs now) {
+  // What is sent follows how the vehicle realises it. Its horizontal acceleration is its attitude,
+  // which integrates the body rates, so the rates come from the jerk and the acceleration planned
+  // for the present: a look-ahead would skip the plan's first step and turn the thrust in a frame
+  // the vehicle is not in yet (measured: a 2 m/s brake in a corridor then overshoots a face 0.6 m
+  // ahead by 0.22 m instead of 6 mm). Its vertical acceleration is its thrust, which follows the
+  // throttle within the motors' lag, so that part leads by command_lookahead.
+  command_.acceleration_setpoint =
+      Vec3(present.acceleration.x(), present.acceleration.y(), vertical_acceleration_ahead);
   command_.jerk_setpoint = jerk;
-  command_.flatness = bodyRatesFromFlatOutputs(at.acceleration, jerk, yaw_reference, yawOf(odom.orientation),
+  command_.flatness = bodyRatesFromFlatOutputs(command_.acceleration_setpoint, jerk, yaw_reference, odom.orientation,
                                                config_.flatness, now);
   command_.output = command_.flatness.command;
 }
 
 const Command& MpcController::jerkLimitedBrake(const KinematicState& x0, const msgs::Odometry& odom,
-                                               FallbackCause cause, TimeNs now) {
+                                               FallbackCause cause, TimeNs now, bool fix_hold) {
   command_.mode = CommandMode::BrakeJerkLimited;
   command_.cause = cause;
+  if (!hold_point_fixed_) hold_point_ = brake_law_.stopPoint(x0);
+  has_hold_point_ = true;
+  hold_point_fixed_ = hold_point_fixed_ || fix_hold;
+  command_.hold_point = hold_point_;
   const int N = config_.mpc.horizon_steps;
   const double dt = config_.mpc.step;
-  const BrakingProfile profile(x0, config_.mpc.limits);
-  for (int n = 0; n <= N; ++n) command_.predicted[static_cast<std::size_t>(n)] = profile.stateAt(n * dt);
-  for (int k = 0; k < N; ++k) command_.jerks[static_cast<std::size_t>(k)] = profile.jerkAt(k * dt);
+  // The prediction is the law itself, integrated; jerks[k] is its mean jerk over step k (so the
+  // accelerations match the prediction's at every step, and the jerk limit holds).
+  command_.predicted[0] = x0;
+  for (int n = 1; n <= N; ++n) {
+    const KinematicState& before = command_.predicted[static_cast<std::size_t>(n - 1)];
+    KinematicState& after = command_.predicted[static_cast<std::size_t>(n)];
+    after = brake_law_.advance(before, &hold_point_, dt);
+    command_.jerks[static_cast<std::size_t>(n - 1)] = (after.acceleration - before.acceleration) / dt;
+  }
   command_.has_prediction = true;
-  // Never look past the middle of the stop: the end of a short stop would otherwise be skipped,
-  // leaving a small velocity unbraked.
-  const double tau = std::clamp(toSeconds(now - odom.stamp) + config_.mpc.command_lookahead, 0.0,
-                                0.5 * profile.duration());
-  command_.acceleration_setpoint = profile.stateAt(tau).acceleration;
-  command_.jerk_setpoint = profile.jerkAt(tau);
-  const double yaw = yawOf(odom.orientation);
-  command_.flatness =
-      bodyRatesFromFlatOutputs(command_.acceleration_setpoint, command_.jerk_setpoint, yaw, yaw, config_.flatness, now);
-  command_.output = command_.flatness.command;
+  // Sent as in tracking: the law at the present (the estimate carried over its age) for the
+  // attitude, command_lookahead later for the thrust. At the present the jerk is the law's own
+  // feedback on the estimate, the one that keeps the brake quiet and stable.
+  const double age = std::clamp(toSeconds(now - odom.stamp), 0.0, N * dt);
+  const KinematicState present = brake_law_.advance(x0, &hold_point_, age);
+  const KinematicState ahead = brake_law_.advance(present, &hold_point_, config_.mpc.command_lookahead);
+  sendFlatOutputs(present, brake_law_.jerk(present, &hold_point_), ahead.acceleration.z(), yawOf(odom.orientation),
+                  odom, now);
   return command_;
 }
 
 const Command& MpcController::levelHover(const msgs::Odometry& odom, FallbackCause cause, TimeNs now) {
   beginCommand(now);
+  endBrakeEpisode();
   command_.mode = CommandMode::LevelHover;
   command_.cause = cause;
   command_.output.throttle = config_.flatness.hover_throttle;

@@ -1,7 +1,7 @@
 #pragma once
-// Shared pieces of the controller tests: corridors, paths, odometry, and a vehicle that realises
-// the commanded acceleration through a first-order lag (a double integrator with the motors'
-// thrust lag).
+// Shared pieces of the controller tests: corridors, paths, odometry, and a kinematic vehicle that
+// realises a command with the lags of a multicopter (closed_loop_fixture.hpp flies the real
+// vehicle model).
 
 #include <cmath>
 
@@ -42,13 +42,22 @@ inline msgs::Odometry odometryOf(const KinematicState& s, TimeNs stamp, double y
   return o;
 }
 
-/// p'' = a, with a following the commanded acceleration through a first-order lag.
+/// p'' = a, realising a command as a multicopter does: the horizontal acceleration is the
+/// attitude, which integrates the body rates, so it integrates the commanded jerk (followed
+/// through the rate loop's lag); the vertical acceleration is the thrust, which follows the
+/// commanded one through the motors' lag.
 struct LaggedVehicle {
   KinematicState state;
-  double lag = 0.03;  // s, the simulated motors' time constant
+  Vec3 jerk = Vec3::Zero();  // realised horizontal jerk
+  double rate_lag = 0.04;    // s, the rate autopilot's time constant
+  double thrust_lag = 0.03;  // s, the simulated motors' time constant
 
-  void step(const Vec3& acceleration_command, double dt) {
-    const Vec3 a_next = state.acceleration + (acceleration_command - state.acceleration) * (1.0 - std::exp(-dt / lag));
+  void step(const Command& command, double dt) {
+    const double rate_gain = 1.0 - std::exp(-dt / rate_lag);
+    jerk.head<2>() += (command.jerk_setpoint.head<2>() - jerk.head<2>()) * rate_gain;
+    Vec3 a_next = state.acceleration;
+    a_next.head<2>() += jerk.head<2>() * dt;
+    a_next.z() += (command.acceleration_setpoint.z() - state.acceleration.z()) * (1.0 - std::exp(-dt / thrust_lag));
     state.position += state.velocity * dt + (2.0 * state.acceleration + a_next) * dt * dt / 6.0;
     state.velocity += 0.5 * (state.acceleration + a_next) * dt;
     state.acceleration = a_next;

@@ -27,7 +27,7 @@ TEST(MpcControllerAllocation, TicksAllocateNothing) {
     corridor.stamp = now;
     path.stamp = now;
     const Command& cmd = mpc.track(testing::odometryOf(vehicle.state, now), path, corridor, now);
-    vehicle.step(cmd.acceleration_setpoint, 0.01);
+    vehicle.step(cmd, 0.01);
   }
   const TimeNs now = fromSeconds(2.0);
   mpc.brake(testing::odometryOf(vehicle.state, now), mpc.lastValidCorridor(), FallbackCause::StaleMap, now);

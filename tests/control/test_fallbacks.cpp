@@ -40,11 +40,12 @@ TEST(BrakingProfile, StopsExactlyWithinTheLimits) {
     EXPECT_LT(end.acceleration.norm(), 1e-9) << "trial " << trial;
     EXPECT_EQ(later.velocity, Vec3::Zero());  // at rest it holds exactly
     EXPECT_LT((later.position - end.position).norm(), 1e-12);
-    for (double t = 0.0; t <= T; t += T / 200.0) {
+    const double h = T / 200.0;
+    for (double t = 0.0; t <= T; t += h) {
       const KinematicState s = profile.stateAt(t);
-      const Vec3 j = profile.jerkAt(t);
+      const Vec3 j = (profile.stateAt(t + h).acceleration - s.acceleration) / h;  // mean jerk over [t, t + h]
       for (int axis = 0; axis < 3; ++axis) {
-        EXPECT_LE(std::abs(j[axis]), limits.jerk[axis] + 1e-9);
+        EXPECT_LE(std::abs(j[axis]), limits.jerk[axis] + 1e-6);
         EXPECT_LE(s.acceleration[axis], limits.accelerationMax(axis) + 1e-9);
         EXPECT_GE(s.acceleration[axis], limits.accelerationMin(axis) - 1e-9);
       }
@@ -57,7 +58,9 @@ TEST(BrakingProfile, MatchesTheAnalyticTrapezoidalStop) {
   // ramp; a symmetric trapezoid, so the distance is v0 T / 2 = 1 m.
   KinematicState start;
   start.velocity = Vec3(4, 0, 0);
-  const BrakingProfile profile(start, MpcLimits{});
+  MpcLimits limits;
+  limits.jerk = Vec3::Constant(100.0);
+  const BrakingProfile profile(start, limits);
   EXPECT_NEAR(profile.duration(), 0.5, 1e-12);
   EXPECT_NEAR(profile.stateAt(0.5).position.x(), 1.0, 1e-12);
   EXPECT_NEAR(profile.stateAt(0.25).acceleration.x(), -10.0, 1e-12);
@@ -99,7 +102,7 @@ Outcome flyFallback(const ControllerConfig& config, const Call& call) {
     const Command& cmd = mpc.track(odometryOf(vehicle.state, now),
                                    straightPath(Vec3(0, 0, 1), Vec3(40, 0, 1), 3.0, now), corridor_at(now), now);
     EXPECT_EQ(cmd.mode, CommandMode::Tracking);
-    vehicle.step(cmd.acceleration_setpoint, kTick);
+    vehicle.step(cmd, kTick);
   }
   Outcome out;
   for (int tick = 200; tick < 500; ++tick) {
@@ -110,7 +113,7 @@ Outcome flyFallback(const ControllerConfig& config, const Call& call) {
       out.mode = cmd.mode;
     }
     out.bounded = out.bounded && testing::commandIsBounded(cmd, config.flatness);
-    vehicle.step(cmd.acceleration_setpoint, kTick);
+    vehicle.step(cmd, kTick);
     out.peak_speed = std::max(out.peak_speed, vehicle.state.velocity.norm());
   }
   out.final_speed = vehicle.state.velocity.norm();
@@ -207,6 +210,61 @@ TEST(Fallbacks, WithoutACorridorTheJerkLimitedBrakeStops) {
   expectBrakes(o, FallbackCause::CorridorFailure, CommandMode::BrakeJerkLimited);
 }
 
+TEST(Fallbacks, AFrozenEstimateLevelsOffInsteadOfTurningOn) {
+  // The estimate stops updating (the caller keeps passing the last one): the brake follows its
+  // own prediction from that estimate over its age, so the commanded rates die out as the
+  // predicted motion comes to rest, instead of repeating the first tick's turn.
+  const ControllerConfig config;
+  MpcController mpc(config);
+  KinematicState s;
+  s.position = Vec3(0, 0, 1);
+  s.velocity = Vec3(2, 0, 0);
+  const msgs::Odometry frozen = odometryOf(s, 0);
+  const Command& first = mpc.brake(frozen, nullptr, FallbackCause::StaleOdometry, 0);
+  EXPECT_LT(first.output.body_rate.y(), -1.0);  // pitching back hard
+  for (double t = 0.01; t < 1.5; t += kTick) {
+    const Command& cmd = mpc.brake(frozen, nullptr, FallbackCause::StaleOdometry, fromSeconds(t));
+    EXPECT_TRUE(testing::commandIsBounded(cmd, config.flatness));
+    if (t > 1.2) {
+      EXPECT_LT(cmd.output.body_rate.norm(), 0.05) << t;
+      EXPECT_NEAR(cmd.output.throttle, config.flatness.hover_throttle, 0.01) << t;
+    }
+  }
+}
+
+TEST(Fallbacks, ABrakeEpisodeKeepsOneHoldPoint) {
+  // At rest with a noisy estimate, every brake tick of an episode holds the same point, so the
+  // hold cannot wander with the noise. Tracking ends the episode, and so does a pause longer than
+  // the plan timeout; the next brake then holds where the drone is then.
+  const ControllerConfig config;
+  MpcController mpc(config);
+  Rng rng(3);
+  const auto noisy = [&rng](const Vec3& p, TimeNs now) {
+    KinematicState s;
+    s.position = p + 0.01 * Vec3(rng.normal(), rng.normal(), rng.normal());
+    s.velocity = 0.02 * Vec3(rng.normal(), rng.normal(), rng.normal());
+    s.acceleration = 0.3 * Vec3(rng.normal(), rng.normal(), rng.normal());
+    return odometryOf(s, now);
+  };
+  const Vec3 here(1, 2, 1);
+  const Vec3 hold = mpc.brake(noisy(here, 0), nullptr, FallbackCause::StaleMap, 0).hold_point;
+  EXPECT_LT((hold - here).norm(), 0.05);
+  for (int tick = 1; tick < 100; ++tick) {
+    const TimeNs now = fromSeconds(tick * kTick);
+    EXPECT_EQ(mpc.brake(noisy(here, now), nullptr, FallbackCause::StaleMap, now).hold_point, hold);
+  }
+  // A pause beyond plan_timeout: a new episode, holding the new place.
+  const Vec3 there(3, 2, 1);
+  const TimeNs later = fromSeconds(1.0 + 2 * config.fallback.plan_timeout);
+  EXPECT_LT((mpc.brake(noisy(there, later), nullptr, FallbackCause::StaleMap, later).hold_point - there).norm(), 0.05);
+  // Tracking in between: a new episode as well.
+  const TimeNs t1 = later + fromSeconds(kTick);
+  const msgs::Odometry at_rest = odometryOf(KinematicState{here, Vec3::Zero(), Vec3::Zero()}, t1);
+  ASSERT_EQ(mpc.track(at_rest, pathAt(t1), corridorAt(t1), t1).mode, CommandMode::Tracking);
+  const TimeNs t2 = t1 + fromSeconds(kTick);
+  EXPECT_LT((mpc.brake(noisy(here, t2), nullptr, FallbackCause::StaleMap, t2).hold_point - here).norm(), 0.05);
+}
+
 TEST(Fallbacks, InfeasibleQpBrakes) {
   // A corridor with no inside (x <= -1 and x >= 1): infeasible even when relaxed. The older valid
   // corridor differs, so the brake holds inside that one.
@@ -236,7 +294,10 @@ TEST(Fallbacks, UnsolvedQpBrakes) {
   EXPECT_EQ(cmd.cause, FallbackCause::QpNotSolved);
   EXPECT_EQ(cmd.mode, CommandMode::BrakeJerkLimited);
   EXPECT_TRUE(testing::commandIsBounded(cmd, config.flatness));
-  EXPECT_LT(cmd.acceleration_setpoint.x(), 0.0);  // braking
+  // Braking: the rates pitch back, and the predicted acceleration is negative after one step.
+  EXPECT_LT(cmd.jerk_setpoint.x(), 0.0);
+  EXPECT_LT(cmd.output.body_rate.y(), 0.0);
+  EXPECT_LT(cmd.predicted[1].acceleration.x(), 0.0);
 }
 
 TEST(Fallbacks, InvalidOdometryLevelsTheAttitude) {

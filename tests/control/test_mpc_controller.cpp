@@ -88,7 +88,7 @@ TEST(MpcController, TracksAStraightReferenceAndStopsAtItsEnd) {
     const Command& cmd = mpc.track(odometryOf(vehicle.state, now), path, corridor, now);
     ASSERT_EQ(cmd.mode, CommandMode::Tracking) << "tick " << tick;
     ASSERT_TRUE(testing::commandIsBounded(cmd, config.flatness));
-    vehicle.step(cmd.acceleration_setpoint, kTick);
+    vehicle.step(cmd, kTick);
     speeds.push_back(vehicle.state.velocity.x());
   }
   EXPECT_LT(std::abs(vehicle.state.position.y()), 1e-6);
@@ -126,7 +126,7 @@ TEST(MpcController, ReturnsIntoTheCorridorFromOutside) {
       // The end of the plan is back inside the corridor.
       EXPECT_LE(cmd.predicted.back().position.x(), 1.0 + 1e-6);
     }
-    vehicle.step(cmd.acceleration_setpoint, kTick);
+    vehicle.step(cmd, kTick);
     outermost = std::max(outermost, vehicle.state.position.x());
     if (tick >= 150) {
       EXPECT_LE(vehicle.state.position.x(), 1.0) << "tick " << tick;  // back inside after 1.5 s
@@ -176,7 +176,7 @@ TEST(MpcController, WarmStartsAcrossTicksWithoutRefactoring) {
       iterations.push_back(cmd.qp.iterations);
       refactored += cmd.qp.factorizations > 0 ? 1 : 0;
     }
-    vehicle.step(cmd.acceleration_setpoint, kTick);
+    vehicle.step(cmd, kTick);
   }
   EXPECT_LE(median(iterations), config.mpc.solver.check_interval);
   EXPECT_LT(refactored, 10);  // adaptive rho may refactor now and then
@@ -211,8 +211,8 @@ TEST(MpcController, IsDeterministic) {
     const Command& cb = b.track(odometryOf(vb.state, now), path, corridor, now);
     ASSERT_EQ(ca.output.body_rate, cb.output.body_rate);
     ASSERT_EQ(ca.output.throttle, cb.output.throttle);
-    va.step(ca.acceleration_setpoint, kTick);
-    vb.step(cb.acceleration_setpoint, kTick);
+    va.step(ca, kTick);
+    vb.step(cb, kTick);
   }
 }
 
@@ -229,6 +229,13 @@ TEST(ControllerConfig, LoadsTheShippedFileAndRejectsBadValues) {
   EXPECT_EQ(shipped.mpc.solver.max_iterations, defaults.mpc.solver.max_iterations);
   EXPECT_EQ(shipped.mpc.solver.polish, defaults.mpc.solver.polish);
   EXPECT_DOUBLE_EQ(shipped.fallback.odometry_timeout, defaults.fallback.odometry_timeout);
+  EXPECT_DOUBLE_EQ(shipped.mpc.limits.jerk.x(), defaults.mpc.limits.jerk.x());
+  EXPECT_DOUBLE_EQ(shipped.brake.acceleration_time_constant, defaults.brake.acceleration_time_constant);
+  EXPECT_DOUBLE_EQ(shipped.brake.velocity_time_constant, defaults.brake.velocity_time_constant);
+  EXPECT_DOUBLE_EQ(shipped.brake.speed_scale, defaults.brake.speed_scale);
+  EXPECT_DOUBLE_EQ(shipped.brake.position_time_constant, defaults.brake.position_time_constant);
+  EXPECT_DOUBLE_EQ(shipped.brake.max_hold_speed, defaults.brake.max_hold_speed);
+  EXPECT_DOUBLE_EQ(shipped.brake.hold_settle_speed, defaults.brake.hold_settle_speed);
 
   auto load = [](const std::string& text) {
     const ConfigNode root = ConfigNode::fromString(text, "control.yaml");
@@ -242,6 +249,8 @@ TEST(ControllerConfig, LoadsTheShippedFileAndRejectsBadValues) {
   EXPECT_THROW(load("mpc: {weights: {position: [0, 1, 1]}}\n"), ConfigError);
   EXPECT_THROW(load("flatness: {hover_throttle: 0.95}\n"), ConfigError);
   EXPECT_THROW(load("solver: {check_interval: 10, adaptive_rho_interval: 15}\n"), ConfigError);
+  EXPECT_THROW(load("brake: {velocity_time_constant_s: 0.1}\n"), ConfigError);  // below 4 tau_a
+  EXPECT_THROW(load("brake: {speed_scale: 2}\n"), ConfigError);                 // unit suffix missing
   EXPECT_EQ(load("mpc: {horizon_steps: 20}\nsolver: {polish: false}\n").mpc.horizon_steps, 20);
 }
 

@@ -1,8 +1,10 @@
 #pragma once
-// The last-resort brake: per axis, the time-optimal jerk-limited stop from (v0, a0) to zero
-// velocity and zero acceleration, in closed form. It needs no map, no corridor and no solver, and
-// it respects the same acceleration and jerk limits as the MPC, so it can never command an
-// unconstrained motion.
+// The maximal stop: per axis, the time-optimal jerk-limited stop from (v0, a0) to zero velocity
+// and zero acceleration within the MPC's acceleration and jerk limits, in closed form. It says
+// where the fastest possible stop ends and what it must overshoot: the hold point of the brake in
+// a corridor and the relaxation of an infeasible QP are built from it. It is never flown as a
+// feedback law: its bang-bang jerk has an infinite gain at rest and chatters on a noisy estimate
+// (the last-resort brake is BrakeLaw).
 //
 // Each axis runs at most three phases: jerk towards a braking acceleration alpha (capped by the
 // acceleration limit of that direction), an optional hold at the cap, and jerk back to zero
@@ -23,8 +25,6 @@ class BrakingProfile {
 
   /// The state `t` >= 0 seconds after the start.
   KinematicState stateAt(double t) const;
-  /// The jerk applied at time t (of the phase containing t; zero once stopped).
-  Vec3 jerkAt(double t) const;
   /// Time until every axis is at rest.
   double duration() const;
 

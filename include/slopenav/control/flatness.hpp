@@ -11,6 +11,13 @@
 // 2011) divides by the mass-normalised thrust ||t||, which is also the only reading that is
 // regular at hover (a = 0), so ||t|| it is.
 //
+// Eq. 14 assumes the vehicle's thrust axis is z_B. The rates only steer the attitude towards it,
+// so the actual axis z_act lags whenever the plan turns the thrust; the collective then gives the
+// planned vertical acceleration only if it is T_r = C_T t_z / (z_act . e_z), which is eq. 14
+// exactly when z_act = z_B. That is the throttle sent (z_act . e_z is floored at cos max_tilt).
+// Measured on the vehicle model (docs/control.md): a 3 m/s brake sags 10 cm with the plain
+// eq. 14, 2 cm with this one.
+//
 // Clamps, in this order: the thrust direction is kept within max_tilt of vertical (and its
 // vertical part above min_vertical_acceleration), the roll/pitch rate vector is scaled down to
 // max_roll_pitch_rate, the yaw rate is clipped to max_yaw_rate, the throttle to
@@ -54,8 +61,9 @@ struct FlatnessCommand {
 };
 
 /// Eq. 13-14 for the world-frame acceleration (gravity removed) and jerk, the yaw reference
-/// psi_r and the current yaw psi. All inputs must be finite.
+/// psi_r and the vehicle's current attitude (body to world; its yaw is psi, its z axis z_act).
+/// All inputs must be finite, the attitude a unit quaternion.
 FlatnessCommand bodyRatesFromFlatOutputs(const Vec3& acceleration, const Vec3& jerk, double yaw_reference,
-                                         double yaw, const FlatnessConfig& config, TimeNs stamp);
+                                         const Quat& attitude, const FlatnessConfig& config, TimeNs stamp);
 
 }  // namespace slopenav::control

@@ -30,7 +30,11 @@ struct MpcLimits {
   /// the horizontal axes at full vertical demand.
   double acceleration_z_min = -0.5 * kGravity;
   double acceleration_z_max = 10.0;
-  Vec3 jerk = Vec3::Constant(100.0);  ///< |j_i| <= j_i,max, m/s^3
+  /// |j_i| <= j_i,max, m/s^3 (field configuration). The vehicle turns its thrust at most at the
+  /// autopilot's 220 deg/s, 37.7 m/s^3 at hover thrust; beyond, the flatness clamp scales the rates
+  /// down. Measured on the vehicle model, 35 (a plan the rate limit can fly) stops and tracks no
+  /// better than 100 (docs/control.md), so the field value stays.
+  Vec3 jerk = Vec3::Constant(100.0);
 
   double accelerationMax(int axis) const { return axis == 0 ? acceleration_x : axis == 1 ? acceleration_y : acceleration_z_max; }
   double accelerationMin(int axis) const { return axis == 0 ? -acceleration_x : axis == 1 ? -acceleration_y : acceleration_z_min; }

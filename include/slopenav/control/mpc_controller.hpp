@@ -3,8 +3,10 @@
 // and the fallbacks, behind two calls made at 100 Hz by the navigation stack:
 //   track(): follow the frontend's reference path inside its corridor;
 //   brake(): stop and hold — inside the last valid corridor when there is one, else by the
-//            closed-form jerk-limited brake — after a failure the caller detected (corridor
-//            failure, stale map, bad joystick input, ...).
+//            jerk-limited feedback brake (BrakeLaw) — after a failure the caller detected
+//            (corridor failure, stale map, bad joystick input, ...). A run of brake ticks is one
+//            episode with one hold point: where the braking stops, so that a long brake-and-hold
+//            does not drift.
 // track() falls back to brake() by itself on stale or invalid odometry, path or corridor, and on
 // a QP that cannot be solved. Every command says which mode produced it and why; none is ever
 // computed without the acceleration and jerk limits, and none ignores a valid corridor.
@@ -17,6 +19,7 @@
 #include <memory>
 #include <vector>
 
+#include "slopenav/control/brake_law.hpp"
 #include "slopenav/control/flatness.hpp"
 #include "slopenav/control/mpc_config.hpp"
 #include "slopenav/control/mpc_problem.hpp"
@@ -52,7 +55,7 @@ const char* toString(FallbackCause cause);
 enum class CommandMode : std::uint8_t {
   Tracking,          ///< the MPC following the reference path
   BrakeInCorridor,   ///< the MPC stopping at the braking point inside a corridor
-  BrakeJerkLimited,  ///< the closed-form jerk-limited stop (no usable corridor or QP)
+  BrakeJerkLimited,  ///< the jerk-limited feedback brake, BrakeLaw (no usable corridor or QP)
   LevelHover,        ///< no usable state estimate: level the attitude, hover throttle
 };
 const char* toString(CommandMode mode);
@@ -68,7 +71,9 @@ struct ControllerConfig {
   MpcConfig mpc;
   FlatnessConfig flatness;
   FallbackConfig fallback;
-  /// Reads the `mpc`, `solver`, `flatness` and `fallback` mappings (the caller calls finish()).
+  BrakeLawConfig brake;
+  /// Reads the `mpc`, `solver`, `flatness`, `fallback` and `brake` mappings (the caller calls
+  /// finish()).
   static ControllerConfig fromYaml(const ConfigNode& root);
   /// Loads and checks a whole file (config/control.yaml), unknown keys included.
   static ControllerConfig loadFile(const std::filesystem::path& file);
@@ -85,9 +90,13 @@ struct Command {
   double corridor_violation = 0.0;  ///< how far x0 is outside the corridor, m (0 inside)
   bool solver_rebuilt = false;  ///< the QP grew for a corridor with more faces than the capacity
   ReferenceSampling sampling;
-  Vec3 acceleration_setpoint = Vec3::Zero();  ///< a sent through the flatness map
-  Vec3 jerk_setpoint = Vec3::Zero();          ///< j sent through the flatness map
+  /// a sent through the flatness map: horizontally the plan's at the present, vertically the
+  /// plan's command_lookahead later (the thrust leads; the attitude integrates the rates).
+  Vec3 acceleration_setpoint = Vec3::Zero();
+  Vec3 jerk_setpoint = Vec3::Zero();  ///< j sent through the flatness map: the plan's at the present
   FlatnessCommand flatness;
+  /// The brake episode's hold point (brake modes only): where the braking stops.
+  Vec3 hold_point = Vec3::Zero();
   bool has_prediction = false;
   std::vector<KinematicState> predicted;  ///< steps 0..N (x0 first), world frame
   std::vector<Vec3> jerks;                ///< u_0..u_{N-1}
@@ -105,7 +114,7 @@ class MpcController {
   const Command& track(const msgs::Odometry& odom, const msgs::ReferencePath& path, const msgs::Corridor& corridor,
                        TimeNs now);
   /// Brakes to a hover: inside `corridor` (usually lastValidCorridor(); may be null) if the QP can
-  /// be solved there, else with the jerk-limited profile. `cause` is recorded in the command.
+  /// be solved there, else with the jerk-limited brake law. `cause` is recorded in the command.
   const Command& brake(const msgs::Odometry& odom, const msgs::Corridor* corridor, FallbackCause cause, TimeNs now);
 
   /// The last corridor a tracking solve succeeded in, or null.
@@ -125,9 +134,15 @@ class MpcController {
   const Command& brakeFrom(const msgs::Odometry& odom, const msgs::Corridor* corridor, FallbackCause cause, TimeNs now,
                            bool try_corridor, bool after_failed_solve);
   const Command& jerkLimitedBrake(const KinematicState& x0, const msgs::Odometry& odom, FallbackCause cause,
-                                  TimeNs now);
+                                  TimeNs now, bool fix_hold);
+  void endBrakeEpisode() {
+    has_hold_point_ = false;
+    hold_point_fixed_ = false;
+  }
   const Command& levelHover(const msgs::Odometry& odom, FallbackCause cause, TimeNs now);
   void commandFromSolution(const KinematicState& x0, const msgs::Odometry& odom, double yaw_reference, TimeNs now);
+  void sendFlatOutputs(const KinematicState& present, const Vec3& jerk, double vertical_acceleration_ahead,
+                       double yaw_reference, const msgs::Odometry& odom, TimeNs now);
   bool isStale(TimeNs stamp, TimeNs now, double timeout) const;
 
   ControllerConfig config_;
@@ -141,6 +156,13 @@ class MpcController {
   bool has_last_solve_ = false;
   msgs::Corridor last_valid_corridor_;
   bool has_last_valid_ = false;
+  BrakeLaw brake_law_;
+  // The running brake episode: its hold point follows the predicted stop while the drone is faster
+  // than the hold's own speed cap, and is fixed from then on.
+  Vec3 hold_point_ = Vec3::Zero();
+  bool has_hold_point_ = false;
+  bool hold_point_fixed_ = false;
+  TimeNs last_brake_stamp_ = 0;
 };
 
 }  // namespace slopenav::control
