@@ -4,4 +4,5 @@ target_compile_definitions(slopenav PRIVATE SLOPENAV_CONFIG_DIR="${SLOPENAV_CONF
                                             SLOPENAV_WEB_DIR="${SLOPENAV_WEB_DIR}")
 target_link_libraries(slopenav PRIVATE slopenav::bench_map)
 target_link_libraries(slopenav PRIVATE slopenav::bench_sim)
+target_link_libraries(slopenav PRIVATE slopenav::bench_lio)
 slopenav_target_defaults(slopenav)

@@ -6,6 +6,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "bench_lio.hpp"
 #include "bench_map.hpp"
 #include "bench_sim.hpp"
 #include "commands.hpp"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   // Each subcommand registers itself here (one line per command, defined in its own file).
   slopenav::bench::addBenchMapCommand(*bench);
   slopenav::bench::addBenchSimCommand(*bench);
+  slopenav::bench::addBenchLioCommand(*bench, options.config_dir);
   (void)bench;
 
   try {

@@ -282,6 +282,7 @@ void LidarInertialOdometry::processFrame(const msgs::LidarFrame& frame, TimeNs e
   }
   downsampler_.downsample(registration_input_, config_.scan.voxel, registration_points_);
   stats_.registered_points = registration_points_.size();
+  stats_.registered_points_total += registration_points_.size();
 
   const Pose propagated_lidar = state_.lidarPose();
   Stopwatch stage;

@@ -47,6 +47,7 @@ struct LioStats {
   double last_min_position_information = 0.0;  ///< 1/m^2
   double last_min_attitude_information = 0.0;  ///< 1/rad^2
   std::size_t registered_points = 0;           ///< downsampled points of the last frame
+  std::size_t registered_points_total = 0;     ///< downsampled points, over all processed frames
 
   // Map.
   std::size_t map_points = 0;
