@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "map_benchmark.hpp"
+#include "simulated_flight.hpp"
 #include "slopenav/common/config.hpp"
 #include "synthetic_flight.hpp"
 
@@ -16,9 +17,14 @@ namespace {
 
 struct BenchMapOptions {
   bool json = false;
+  std::string source = "simulator";
+  std::string config_dir = SLOPENAV_CONFIG_DIR;
   std::string map_config = std::string(SLOPENAV_CONFIG_DIR) + "/map.yaml";
   std::string lidar_config = std::string(SLOPENAV_CONFIG_DIR) + "/lidar.yaml";
-  SyntheticFlightConfig flight;
+  std::string scenario = "mavic-bench";
+  double duration = 0.0;  // 0: the source's own length
+  double speed = 2.0;
+  std::int64_t seed = -1;  // -1: the source's own seed
   bool no_octomap = false;
 };
 
@@ -26,17 +32,35 @@ void runBenchMap(const BenchMapOptions& o) {
   const ConfigNode map_node = ConfigNode::loadFile(o.map_config);
   const mapping::MapConfig config = mapping::MapConfig::fromYaml(map_node);
   map_node.finish();
-  const ConfigNode lidar_node = ConfigNode::loadFile(o.lidar_config);
-  msgs::Mid360PatternConfig pattern_config;
-  if (auto p = lidar_node.optionalChild("pattern")) pattern_config = msgs::Mid360PatternConfig::fromYaml(*p);
-  const msgs::Mid360Pattern pattern(pattern_config);
 
-  spdlog::info("bench map: synthetic flight of {} s at {} m/s", o.flight.duration, o.flight.speed);
-  const auto frames = makeSyntheticFlight(o.flight, pattern);
   MapBenchmarkOptions options;
-  options.source = "synthetic";
+  options.source = o.source;
   options.run_octomap = !o.no_octomap;
-  const nlohmann::json result = runMapBenchmark(frames, config, pattern, options);
+  nlohmann::json result;
+  if (o.source == "simulator") {
+    SimulatedFlightConfig flight;
+    flight.scenario = o.scenario;
+    flight.config_dir = o.config_dir;
+    flight.speed = o.speed;
+    flight.duration = o.duration;
+    flight.seed = o.seed;
+    const SimulatedFlight recorded = recordSimulatedFlight(flight);
+    options.scenario = recorded.scenario;
+    result = runMapBenchmark(recorded.frames, config, recorded.pattern, options);
+    result["straight_run_m"] = recorded.run.length();
+    result["contacts"] = recorded.contacts;
+  } else {
+    const ConfigNode lidar_node = ConfigNode::loadFile(o.lidar_config);
+    msgs::Mid360PatternConfig pattern_config;
+    if (auto p = lidar_node.optionalChild("pattern")) pattern_config = msgs::Mid360PatternConfig::fromYaml(*p);
+    const msgs::Mid360Pattern pattern(pattern_config);
+    SyntheticFlightConfig flight;
+    if (o.duration > 0.0) flight.duration = o.duration;
+    flight.speed = o.speed;
+    if (o.seed >= 0) flight.seed = static_cast<std::uint64_t>(o.seed);
+    spdlog::info("bench map: synthetic flight of {} s at {} m/s", flight.duration, flight.speed);
+    result = runMapBenchmark(makeSyntheticFlight(flight, pattern), config, pattern, options);
+  }
   std::cout << (o.json ? result.dump() : result.dump(2)) << std::endl;
 }
 
@@ -47,12 +71,20 @@ void addBenchMapCommand(CLI::App& bench_group) {
   CLI::App* cmd = bench_group.add_subcommand(
       "map", "map update time against OctoMap on a dense-vegetation flight (JSON on stdout)");
   cmd->add_flag("--json", options->json, "one-line JSON (the default is indented JSON)");
+  cmd->add_option("--source", options->source,
+                  "frames from a flight recorded in the simulator, or from the synthetic stand of trunks")
+      ->check(CLI::IsMember({"simulator", "synthetic"}));
+  cmd->add_option("--scenario", options->scenario, "simulator source: scenario name or file")->capture_default_str();
+  cmd->add_option("--config-dir", options->config_dir, "simulator source: configuration folder (vehicle, lidar, scenarios)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--map-config", options->map_config, "map configuration file")->check(CLI::ExistingFile);
-  cmd->add_option("--lidar-config", options->lidar_config, "LiDAR configuration file (scan pattern)")
+  cmd->add_option("--lidar-config", options->lidar_config, "synthetic source: LiDAR configuration file (scan pattern)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--duration", options->flight.duration, "flight length, s")->check(CLI::Range(0.1, 600.0));
-  cmd->add_option("--speed", options->flight.speed, "flight speed, m/s")->check(CLI::Range(0.0, 20.0));
-  cmd->add_option("--seed", options->flight.seed, "seed of the synthetic scene");
+  cmd->add_option("--duration", options->duration,
+                  "flight length, s (0: the scenario's longest straight run at --speed; 6 s for the synthetic source)")
+      ->check(CLI::Range(0.0, 600.0));
+  cmd->add_option("--speed", options->speed, "flight speed, m/s")->check(CLI::Range(0.1, 20.0))->capture_default_str();
+  cmd->add_option("--seed", options->seed, "seed of the flight (-1: the scenario's or the synthetic scene's own)");
   cmd->add_flag("--no-octomap", options->no_octomap, "skip the OctoMap peer");
   cmd->callback([options] { runBenchMap(*options); });
 }

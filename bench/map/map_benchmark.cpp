@@ -50,6 +50,23 @@ OctomapRun runOctomap(const std::vector<msgs::RegisteredFrame>& frames,
   return run;
 }
 
+// Mean speed of the sensor over the flight: the length of its path over the time it took. The
+// trajectories of consecutive frames overlap; each instant is counted once.
+double meanSpeed(const std::vector<msgs::RegisteredFrame>& frames) {
+  double path = 0.0;
+  const StampedPose* first = nullptr;
+  const StampedPose* last = nullptr;
+  for (const msgs::RegisteredFrame& f : frames) {
+    for (const StampedPose& p : f.sensor_trajectory) {
+      if (last && p.stamp <= last->stamp) continue;
+      if (last) path += (p.pose.position - last->pose.position).norm();
+      if (!first) first = &p;
+      last = &p;
+    }
+  }
+  return first && last->stamp > first->stamp ? path / toSeconds(last->stamp - first->stamp) : 0.0;
+}
+
 }  // namespace
 
 nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames, const mapping::MapConfig& config,
@@ -91,6 +108,8 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
   const double window_cells = static_cast<double>(w.x()) * w.y() * w.z();
   nlohmann::json j;
   j["source"] = options.source;
+  if (!options.scenario.empty()) j["scenario"] = options.scenario;
+  j["sensor_speed_mps"] = meanSpeed(frames);
   j["frames"] = frames.size();
   j["points_per_frame"] = points / n;
   j["valid_points_per_frame"] = valid / n;

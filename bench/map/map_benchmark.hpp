@@ -13,7 +13,8 @@
 namespace slopenav::bench {
 
 struct MapBenchmarkOptions {
-  std::string source = "synthetic";  ///< where the frames come from, copied into the JSON
+  std::string source = "simulator";  ///< where the frames come from, copied into the JSON
+  std::string scenario;              ///< the simulator's scenario, copied into the JSON when set
   bool run_octomap = true;
 };
 
