@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -12,16 +13,6 @@ namespace {
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 constexpr double kMaxBalanceAlpha = 0.95;
 constexpr int kMaxMinRebuildSize = 4096;
-
-// Squared distance from q to [lo, hi] along one axis, branch-free ((d + |d|) / 2 is exactly
-// max(d, 0); a branch here is mispredicted half the time). Rounding is monotonic, so summed over
-// the axes in the order of squaredDistance it never exceeds the computed distance of a point in
-// the cell: pruning on it is exact.
-float squaredGap(float lo, float hi, float q) {
-  const float d = std::max(lo - q, q - hi);
-  const float gap = 0.5f * (d + std::fabs(d));
-  return gap * gap;
-}
 
 bool isFinite(const Vec3f& p) { return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()); }
 
@@ -108,36 +99,31 @@ KdTreeConfig KdTreeConfig::fromYaml(const ConfigNode& node) {
 }
 
 // A k-nearest search in progress: the k best candidates so far, kept sorted in the caller's output
-// vectors, and the cell of the subtree being visited with its per-axis squared gaps to the query
-// (changed in place on the way down, restored on the way up).
+// vectors. `bound` is the squared distance a subtree must not exceed to hold a candidate (a tie
+// may still enter: pruning is strict).
 struct IncrementalKdTree::KnnSearch {
   Vec3f query;
   int k;
-  float max_squared_distance;
+  float bound;
   Vec3f* points;
   float* squared_distances;
   int count = 0;
-  // Squared distance a subtree must not exceed to hold a candidate (a tie may still enter).
-  float bound = max_squared_distance;
-  Cell cell{};
-  float gaps[3] = {0.0f, 0.0f, 0.0f};
-
-  // The cell's squared distance with the gap on `axis` replaced, summed in the order of
-  // squaredDistance: rounding is monotonic, so it never exceeds the computed distance of a point
-  // in the cell, and pruning on it is exact.
-  float distanceWithGap(int axis, float gap) const {
-    const float g0 = axis == 0 ? gap : gaps[0];
-    const float g1 = axis == 1 ? gap : gaps[1];
-    const float g2 = axis == 2 ? gap : gaps[2];
-    return (g0 + g1) + g2;
-  }
 
   void offer(const Vec3f& p) {
     const float d = squaredDistance(p, query);
-    if (d > bound) return;
+    if (d <= bound) insert(p, d);
+  }
+
+  void insert(const Vec3f& p, float d) {
     if (count == k && !nearerThan(d, p, squared_distances[k - 1], points[k - 1])) return;
     int i = count == k ? k - 1 : count++;
-    while (i > 0 && nearerThan(d, p, squared_distances[i - 1], points[i - 1])) {
+    // Past the farther candidates, then past those as far but with larger coordinates.
+    while (i > 0 && squared_distances[i - 1] > d) {
+      points[i] = points[i - 1];
+      squared_distances[i] = squared_distances[i - 1];
+      --i;
+    }
+    while (i > 0 && squared_distances[i - 1] == d && lexicographicallyLess(p, points[i - 1])) {
       points[i] = points[i - 1];
       squared_distances[i] = squared_distances[i - 1];
       --i;
@@ -145,6 +131,17 @@ struct IncrementalKdTree::KnnSearch {
     points[i] = p;
     squared_distances[i] = d;
     if (count == k) bound = squared_distances[k - 1];
+  }
+};
+
+// A radius search: every point within the fixed bound, unsorted.
+struct IncrementalKdTree::RadiusSearch {
+  Vec3f query;
+  float bound;
+  std::vector<Vec3f>* out;
+
+  void offer(const Vec3f& p) {
+    if (squaredDistance(p, query) <= bound) out->push_back(p);
   }
 };
 
@@ -223,8 +220,7 @@ void IncrementalKdTree::pushDown(NodeIndex n) {
   node.tree_deleted = false;
 }
 
-bool IncrementalKdTree::violatesCriteria(NodeIndex n, std::uint32_t left_size) const {
-  const Counts& counts = counts_[n];
+bool IncrementalKdTree::violatesCriteria(const Counts& counts, std::uint32_t left_size) const {
   if (counts.size < static_cast<std::uint32_t>(config_.min_rebuild_size)) return false;
   const std::uint32_t others = counts.size - 1;
   const std::uint32_t larger = std::max(left_size, others - left_size);
@@ -237,139 +233,232 @@ bool IncrementalKdTree::violatesCriteria(NodeIndex n, std::uint32_t left_size) c
 
 bool IncrementalKdTree::violatesCriteria(NodeIndex n) const {
   const NodeIndex left = nodes_[n].left;
-  return violatesCriteria(n, left == kNoNode ? 0 : counts_[left].size);
+  return violatesCriteria(counts_[n], left == kNoNode ? 0 : counts_[left].size);
 }
 
+// Rebuilds subtree n as a balanced tree of its valid points. The new nodes take the subtree's
+// own slots, lowest first in build (depth-first) order, so that the new subtree lies compactly
+// in memory in the order a search walks it; the slots of dropped deleted nodes are freed. The
+// whole tree restarts the pool instead: it then lies contiguously.
 IncrementalKdTree::Outcome IncrementalKdTree::replaceByRebuild(NodeIndex n) {
   const std::uint32_t old_size = counts_[n].size;
-  const NodeIndex root = rebuild(n).root;
-  const std::uint32_t new_size = root == kNoNode ? 0 : counts_[root].size;
-  return {root, static_cast<std::int64_t>(new_size) - static_cast<std::int64_t>(old_size)};
-}
-
-IncrementalKdTree::Built IncrementalKdTree::rebuild(NodeIndex n) {
-  scratch_points_.clear();
-  const std::size_t first_freed = free_nodes_.size();
-  gatherAndFree(n);
+  const std::uint32_t kept = counts_[n].valid;  // exact: only live subtrees are rebuilt
+  const std::uint8_t old_axis = nodes_[n].axis;
+  if (scratch_points_.size() < kept) scratch_points_.resize(kept);
+  if (scratch_slots_.size() < old_size) scratch_slots_.resize(old_size);
+  Gathering gathering{scratch_points_.data(), scratch_slots_.data(),
+                      {Vec3f::Constant(kInfinity), Vec3f::Constant(-kInfinity)}};
+  gather(n, false, gathering);
   ++rebuild_count_;
+  NodeIndex* const slots = scratch_slots_.data();
   if (n == root_) {
-    // The whole tree: restart the pool so the new tree is laid out contiguously, in build order.
-    nodes_.clear();
-    counts_.clear();
+    // The whole tree: restart the pool, so that the new tree lies contiguously, in build order.
+    nodes_.resize(kept);
+    counts_.resize(kept);
     free_nodes_.clear();
-    const Built built = buildBalanced(0, scratch_points_.size());
-    bounds_ = built.extent;
-    return built;
+    std::iota(slots, slots + kept, NodeIndex{0});
+  } else {
+    std::sort(slots, slots + old_size);
+    free_nodes_.insert(free_nodes_.end(), slots + kept, slots + old_size);
   }
-  // The new subtree takes the freed slots in the order they were freed (popped from the back):
-  // built depth-first, it then lies in memory as the old one did, close to the order of a search.
-  std::reverse(free_nodes_.begin() + static_cast<std::ptrdiff_t>(first_freed), free_nodes_.end());
-  return buildBalanced(0, scratch_points_.size());
+  next_slot_ = 0;
+  Cell extent;
+  const NodeIndex root = buildBalanced(scratch_points_.data(), kept, gathering.cell, extent, old_axis);
+  if (n == root_) bounds_ = extent;
+  return {root, static_cast<std::int64_t>(kept) - static_cast<std::int64_t>(old_size)};
 }
 
-void IncrementalKdTree::gatherAndFree(NodeIndex n) {
-  if (n == kNoNode) return;
-  pushDown(n);  // a tree_deleted subtree's descendants learn they are deleted
+// Collects subtree n's slots (all of them) and valid points (below a tree_deleted node there are
+// none, whatever the stale flags there say), depth-first, and the bounding box of the points.
+void IncrementalKdTree::gather(NodeIndex n, bool deleted, Gathering& gathering) const {
   const Node& node = nodes_[n];
-  if (!node.point_deleted) scratch_points_.push_back(node.point);
-  const NodeIndex left = node.left;
-  const NodeIndex right = node.right;
-  free_nodes_.push_back(n);
-  gatherAndFree(left);
-  gatherAndFree(right);
+  *gathering.slots++ = n;
+  deleted = deleted || !node.has_valid || node.tree_deleted;
+  if (!deleted && !node.point_deleted) {
+    *gathering.points++ = BuildPoint::of(node.point);
+    gathering.cell.lo = gathering.cell.lo.cwiseMin(node.point);
+    gathering.cell.hi = gathering.cell.hi.cwiseMax(node.point);
+  }
+  if (node.left != kNoNode) gather(node.left, deleted, gathering);
+  if (node.right != kNoNode) gather(node.right, deleted, gathering);
 }
 
-IncrementalKdTree::Built IncrementalKdTree::buildBalanced(std::size_t begin, std::size_t end) {
-  if (begin == end) return {kNoNode, {Vec3f::Constant(kInfinity), Vec3f::Constant(-kInfinity)}};
-  const auto first = scratch_points_.begin() + static_cast<std::ptrdiff_t>(begin);
-  const auto last = scratch_points_.begin() + static_cast<std::ptrdiff_t>(end);
-  Cell extent{*first, *first};
-  for (auto it = first; it != last; ++it) {
-    extent.lo = extent.lo.cwiseMin(*it);
-    extent.hi = extent.hi.cwiseMax(*it);
+namespace {
+
+// Puts the median of [first, first + count) along `axis` at first + count / 2, the smaller ones
+// before it and the larger ones after it (count >= 2). The axis is a constant of each instance.
+template <int axis, typename BuildPoint>
+void selectMedianOn(BuildPoint* first, std::uint32_t count) {
+  const auto less = [](const BuildPoint& a, const BuildPoint& b) { return a.c[axis] < b.c[axis]; };
+  if (count == 2) {
+    if (less(first[1], first[0])) std::swap(first[0], first[1]);
+  } else if (count == 3) {
+    if (less(first[1], first[0])) std::swap(first[0], first[1]);
+    if (less(first[2], first[1])) std::swap(first[1], first[2]);
+    if (less(first[1], first[0])) std::swap(first[0], first[1]);
+  } else {
+    std::nth_element(first, first + count / 2, first + count, less);
+  }
+}
+
+template <typename BuildPoint>
+void selectMedian(BuildPoint* first, std::uint32_t count, int axis) {
+  switch (axis) {
+    case 0: selectMedianOn<0>(first, count); break;
+    case 1: selectMedianOn<1>(first, count); break;
+    default: selectMedianOn<2>(first, count); break;
+  }
+}
+
+}  // namespace
+
+// Builds a balanced subtree of points[0, count) in the slots scratch_slots_[next_slot_, ...),
+// depth-first; returns its root (kNoNode if empty) and the exact bounding box of its points in
+// `extent` (empty: lo +inf, hi -inf), computed bottom-up. Each node splits its range at the median
+// along the axis where `cell` (a box known to hold the range: the caller's, narrowed at each level
+// to the median on the split axis) is widest, which needs no pass over the points; a single point
+// becomes a leaf splitting on `leaf_axis` (for later insertions). The children's exact extents
+// give the node's left_max and right_min.
+IncrementalKdTree::NodeIndex IncrementalKdTree::buildBalanced(BuildPoint* points, std::uint32_t count,
+                                                              const Cell& cell, Cell& extent,
+                                                              std::uint8_t leaf_axis) {
+  if (count == 0) {
+    extent = {Vec3f::Constant(kInfinity), Vec3f::Constant(-kInfinity)};
+    return kNoNode;
+  }
+  const NodeIndex n = scratch_slots_[next_slot_++];
+  counts_[n] = {count, count};
+  Node& node = nodes_[n];  // the pool does not grow during a build: stays valid
+  node.point_deleted = false;
+  node.tree_deleted = false;
+  node.has_valid = true;
+  if (count == 1) {
+    node.point = points[0].point();
+    node.axis = leaf_axis;
+    node.left = kNoNode;
+    node.right = kNoNode;
+    node.left_max = -kInfinity;
+    node.right_min = kInfinity;
+    extent = {node.point, node.point};
+    return n;
   }
   int axis = 0;
-  (extent.hi - extent.lo).maxCoeff(&axis);
-  const std::size_t mid = begin + (end - begin) / 2;
-  const auto median = scratch_points_.begin() + static_cast<std::ptrdiff_t>(mid);
-  std::nth_element(first, median, last, [axis](const Vec3f& a, const Vec3f& b) { return a[axis] < b[axis]; });
-
-  const NodeIndex n = allocateNode();  // before the children: depth-first layout
-  nodes_[n].point = *median;
-  nodes_[n].axis = static_cast<std::uint8_t>(axis);
-  const Built left = buildBalanced(begin, mid);
-  const Built right = buildBalanced(mid + 1, end);
-  Node& node = nodes_[n];
-  node.left = left.root;
-  node.right = right.root;
-  node.left_max = left.extent.hi[axis];
-  node.right_min = right.extent.lo[axis];
-  counts_[n].size = static_cast<std::uint32_t>(end - begin);
-  counts_[n].valid = static_cast<std::uint32_t>(end - begin);
-  return {n, extent};
+  (cell.hi - cell.lo).maxCoeff(&axis);
+  const std::uint32_t mid = count / 2;
+  selectMedian(points, count, axis);
+  const Vec3f median = points[mid].point();
+  node.point = median;
+  node.axis = static_cast<std::uint8_t>(axis);
+  const auto child_axis = static_cast<std::uint8_t>((axis + 1) % 3);
+  Cell child_cell = cell;
+  child_cell.hi[axis] = median[axis];
+  Cell left_extent;
+  node.left = buildBalanced(points, mid, child_cell, left_extent, child_axis);
+  child_cell.hi[axis] = cell.hi[axis];
+  child_cell.lo[axis] = median[axis];
+  Cell right_extent;
+  node.right = buildBalanced(points + mid + 1, count - mid - 1, child_cell, right_extent, child_axis);
+  node.left_max = left_extent.hi[axis];
+  node.right_min = right_extent.lo[axis];
+  extent.lo = median.cwiseMin(left_extent.lo).cwiseMin(right_extent.lo);
+  extent.hi = median.cwiseMax(left_extent.hi).cwiseMax(right_extent.hi);
+  return n;
 }
 
 // ---------------------------------------------------------------------------------------------
 // Modifications
 
-void IncrementalKdTree::build(std::vector<Vec3f> points) {
-  const auto finite_end = std::partition(points.begin(), points.end(), isFinite);
-  skipped_point_count_ += static_cast<std::size_t>(points.end() - finite_end);
-  points.erase(finite_end, points.end());
-  scratch_points_ = std::move(points);
-  nodes_.clear();
-  counts_.clear();
+void IncrementalKdTree::build(const std::vector<Vec3f>& points) {
+  scratch_points_.clear();
+  Cell cell{Vec3f::Constant(kInfinity), Vec3f::Constant(-kInfinity)};
+  for (const Vec3f& p : points) {
+    if (!isFinite(p)) {
+      ++skipped_point_count_;
+      continue;
+    }
+    scratch_points_.push_back(BuildPoint::of(p));
+    cell.lo = cell.lo.cwiseMin(p);
+    cell.hi = cell.hi.cwiseMax(p);
+  }
+  const auto count = static_cast<std::uint32_t>(scratch_points_.size());
+  nodes_.resize(count);
+  counts_.resize(count);
   free_nodes_.clear();
-  nodes_.reserve(scratch_points_.size());
-  counts_.reserve(scratch_points_.size());
-  const Built built = buildBalanced(0, scratch_points_.size());
-  root_ = built.root;
-  bounds_ = built.extent;
+  if (scratch_slots_.size() < count) scratch_slots_.resize(count);
+  std::iota(scratch_slots_.begin(), scratch_slots_.begin() + count, NodeIndex{0});
+  next_slot_ = 0;
+  root_ = buildBalanced(scratch_points_.data(), count, cell, bounds_, 0);
   ++rebuild_count_;
 }
 
-// Inserts p below n. The criteria are checked on the way down, with the counts the insertion
-// gives, so that only the top-most subtree that breaks one is rebuilt (once, after the insertion)
-// and nothing below it is checked. (Only when that rebuild drops deleted nodes are the subtrees
-// above it checked again on the way up.)
-IncrementalKdTree::Outcome IncrementalKdTree::insertInto(NodeIndex n, const Vec3f& p, bool may_rebuild) {
-  pushDown(n);
-  Node& node = nodes_[n];
-  const std::uint8_t axis = node.axis;
-  const bool go_left = p[axis] < node.point[axis];
-  if (go_left) {
-    node.left_max = std::max(node.left_max, p[axis]);
+void IncrementalKdTree::relink(NodeIndex parent, NodeIndex old_child, NodeIndex new_child) {
+  if (parent == kNoNode) {
+    root_ = new_child;
+  } else if (nodes_[parent].left == old_child) {
+    nodes_[parent].left = new_child;
   } else {
-    node.right_min = std::min(node.right_min, p[axis]);
+    nodes_[parent].right = new_child;
   }
-  const NodeIndex child = go_left ? node.left : node.right;
-  Counts& counts = counts_[n];
-  ++counts.size;
-  setValid(n, counts.valid + 1);
-  // The sibling's size follows from n's and the child's: the sibling is not touched.
-  const std::uint32_t child_size = (child == kNoNode ? 0 : counts_[child].size) + 1;
-  bool rebuild_here = may_rebuild && violatesCriteria(n, go_left ? child_size : counts.size - 1 - child_size);
-  Outcome below{kNoNode, 1};
-  if (child == kNoNode) {
-    below.root = newLeaf(p, static_cast<std::uint8_t>((axis + 1) % 3));  // may grow the pool: `node` is stale
-  } else {
-    below = insertInto(child, p, may_rebuild && !rebuild_here);
-  }
-  (go_left ? nodes_[n].left : nodes_[n].right) = below.root;
-  if (below.size_change != 1) {
-    // A rebuild below dropped deleted nodes: n's balance changed and is checked again.
-    counts_[n].size = static_cast<std::uint32_t>(counts_[n].size + below.size_change - 1);
-    rebuild_here = may_rebuild && violatesCriteria(n);
-  }
-  if (!rebuild_here) return {n, below.size_change};
-  const Outcome rebuilt = replaceByRebuild(n);
-  return {rebuilt.root, rebuilt.size_change + below.size_change};
 }
 
+// Inserts p down the split comparisons to an empty child. The criteria are checked on the way
+// down with the counts the insertion gives (the sibling's size follows from the node's and the
+// child's, so the sibling is not touched); only the top-most subtree on the path that breaks one
+// is rebuilt, once, after the insertion, and nothing below it is checked. Only when that rebuild
+// drops deleted nodes are the nodes above it checked again, bottom-up, since their balance changed.
 void IncrementalKdTree::insertOne(const Vec3f& p) {
   bounds_.lo = bounds_.lo.cwiseMin(p);
   bounds_.hi = bounds_.hi.cwiseMax(p);
-  root_ = root_ == kNoNode ? newLeaf(p, 0) : insertInto(root_, p, true).root;
+  if (root_ == kNoNode) {
+    root_ = newLeaf(p, 0);
+    return;
+  }
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  std::size_t violating = kNone;  // depth of the top-most node breaking a criterion
+  path_.clear();
+  NodeIndex n = root_;
+  for (;;) {
+    pushDown(n);
+    Node& node = nodes_[n];
+    Counts& counts = counts_[n];
+    ++counts.size;
+    ++counts.valid;
+    node.has_valid = true;
+    const std::uint8_t axis = node.axis;
+    const bool go_left = p[axis] < node.point[axis];
+    NodeIndex child;
+    if (go_left) {
+      node.left_max = std::max(node.left_max, p[axis]);
+      child = node.left;
+    } else {
+      node.right_min = std::min(node.right_min, p[axis]);
+      child = node.right;
+    }
+    if (violating == kNone) {
+      const std::uint32_t child_size = (child == kNoNode ? 0 : counts_[child].size) + 1;
+      if (violatesCriteria(counts, go_left ? child_size : counts.size - 1 - child_size)) violating = path_.size();
+    }
+    path_.push_back(n);
+    if (child == kNoNode) {
+      const NodeIndex leaf = newLeaf(p, static_cast<std::uint8_t>((axis + 1) % 3));  // may grow the pool
+      (go_left ? nodes_[n].left : nodes_[n].right) = leaf;
+      break;
+    }
+    n = child;
+  }
+  if (violating == kNone) return;
+  std::int64_t change = 0;
+  for (std::size_t depth = violating + 1; depth-- > 0;) {
+    const NodeIndex a = path_[depth];
+    if (depth < violating) {
+      if (change == 0) return;
+      counts_[a].size = static_cast<std::uint32_t>(counts_[a].size + change);
+      if (!violatesCriteria(a)) continue;
+    }
+    const Outcome rebuilt = replaceByRebuild(a);
+    relink(depth == 0 ? kNoNode : path_[depth - 1], a, rebuilt.root);
+    change += rebuilt.size_change;
+  }
 }
 
 void IncrementalKdTree::insert(const std::vector<Vec3f>& points) {
@@ -507,53 +596,180 @@ void IncrementalKdTree::collectIn(NodeIndex n, const Cell& cell, const Region& r
   collectIn(node.right, rightCell(cell, node), region, out);
 }
 
-namespace {
+// A lower bound of the computed squared distance from the query to any point of a cell: per axis
+// the gap between the query and the cell (0 inside) and its square, and their sum in the order of
+// squaredDistance. For a point p of the cell, the computed |p - q| on each axis is never smaller
+// than the computed gap (float subtraction is monotonic), and so neither are the squares and
+// their sum (the same operations in the same order): pruning on the bound is exact.
+struct IncrementalKdTree::CellBound {
+  float gaps[3];
+  float squares[3];
+  float distance;
 
-float cellDistance(const Vec3f& lo, const Vec3f& hi, const Vec3f& query) {
-  return (squaredGap(lo.x(), hi.x(), query.x()) + squaredGap(lo.y(), hi.y(), query.y())) +
-         squaredGap(lo.z(), hi.z(), query.z());
+  static CellBound of(const Cell& cell, const Vec3f& query) {
+    CellBound bound;
+    for (int axis = 0; axis < 3; ++axis) {
+      bound.gaps[axis] = std::max(std::max(cell.lo[axis] - query[axis], query[axis] - cell.hi[axis]), 0.0f);
+      bound.squares[axis] = bound.gaps[axis] * bound.gaps[axis];
+    }
+    bound.distance = (bound.squares[0] + bound.squares[1]) + bound.squares[2];
+    return bound;
+  }
+  // The distance with the square on `axis` replaced.
+  float distanceWith(int axis, float square) const {
+    const float s0 = axis == 0 ? square : squares[0];
+    const float s1 = axis == 1 ? square : squares[1];
+    const float s2 = axis == 2 ? square : squares[2];
+    return (s0 + s1) + s2;
+  }
+  void set(int axis, float gap, float square, float new_distance) {
+    gaps[axis] = gap;
+    squares[axis] = square;
+    distance = new_distance;
+  }
+};
+
+// Visits subtree `start`, whose cell bound is within the search bound, depth-first and nearer
+// child first, each child only if its cell is still within the bound. Iterative: a farther child
+// within the bound waits on a small stack with its cell bound while the nearer one is visited
+// (when the stack is full, the nearer child is searched by a recursive call instead).
+//
+// It starts with a descent along the nearer children to a leaf, stacking every farther child, and
+// offers the points of that path bottom-up: the nearest first, so that a k-nearest search fills
+// up with good candidates instead of taking in the far points near the root and pushing them out
+// again. From then on each node's point is offered when the node is visited.
+//
+// A child's cell differs from its parent's on the split axis only, by the child's extent there:
+// its gap on that axis is max(parent gap, q - left_max) on the left and max(parent gap,
+// right_min - q) on the right (a max of lower bounds of the computed |p - q|), so no cell is
+// stored, and the child with the smaller gap is the nearer one.
+template <typename Search>
+void IncrementalKdTree::searchFrom(NodeIndex start, const CellBound& start_bound, Search& search) const {
+  struct Pending {
+    NodeIndex node;
+    NodeIndex parent;  // during the first descent, whose point is still to be offered
+    CellBound bound;
+  };
+  constexpr int kStackSize = 64;
+  Pending stack[kStackSize];
+  int top = 0;
+  NodeIndex n = start;
+  CellBound cell = start_bound;
+
+  // The children of node n that a search visits, nearer first (kNoNode: none): the nearer one if
+  // within the search bound, the farther one if within `far_limit`.
+  struct Children {
+    NodeIndex near = kNoNode;
+    NodeIndex far = kNoNode;
+    int axis = 0;
+    float near_gap, near_square, near_distance;
+    float far_gap, far_square, far_distance;
+  };
+  const auto children = [&](const Node& node, float far_limit) {
+    Children c;
+    c.axis = node.axis;
+    const float q = search.query[c.axis];
+    const float left_gap = std::max(cell.gaps[c.axis], q - node.left_max);
+    const float right_gap = std::max(cell.gaps[c.axis], node.right_min - q);
+    const bool left_first = left_gap <= right_gap;
+    c.near_gap = left_first ? left_gap : right_gap;
+    c.far_gap = left_first ? right_gap : left_gap;
+    c.near_square = c.near_gap * c.near_gap;
+    c.far_square = c.far_gap * c.far_gap;
+    c.near_distance = cell.distanceWith(c.axis, c.near_square);
+    c.far_distance = cell.distanceWith(c.axis, c.far_square);
+    const NodeIndex near = left_first ? node.left : node.right;
+    const NodeIndex far = left_first ? node.right : node.left;
+    if (c.near_distance <= search.bound) c.near = near;
+    if (c.far_distance <= far_limit) c.far = far;
+    return c;
+  };
+  const auto push_far = [&](const Children& c, NodeIndex parent) {
+    Pending& pending = stack[top++];
+    pending.node = c.far;
+    pending.parent = parent;
+    pending.bound = cell;
+    pending.bound.set(c.axis, c.far_gap, c.far_square, c.far_distance);
+  };
+
+  // The first descent. It stops early on a full stack, leaving n to the rest of the search.
+  bool n_visited = true;
+  for (;;) {
+    if (top == kStackSize) {
+      n_visited = false;
+      break;
+    }
+    const Node& node = nodes_[n];
+    if (!node.has_valid) break;
+    const Children c = children(node, kInfinity);
+    if (c.near == kNoNode && c.far == kNoNode) {
+      if (!node.point_deleted) search.offer(node.point);
+      break;
+    }
+    push_far(c, n);
+    if (c.near == kNoNode) break;
+    cell.set(c.axis, c.near_gap, c.near_square, c.near_distance);
+    n = c.near;
+  }
+  for (int i = top; i-- > 0;) {
+    const Node& parent = nodes_[stack[i].parent];
+    if (!parent.point_deleted) search.offer(parent.point);
+  }
+
+  // The rest, from the waiting children (and from n if the first descent left it).
+  const auto next_pending = [&]() {
+    while (top > 0) {
+      const Pending& pending = stack[--top];
+      if (pending.node != kNoNode && pending.bound.distance <= search.bound) {
+        n = pending.node;
+        cell = pending.bound;
+        return true;
+      }
+    }
+    return false;
+  };
+  if (n_visited && !next_pending()) return;
+  for (;;) {
+    const Node& node = nodes_[n];
+    if (node.has_valid) {
+      if (!node.point_deleted) search.offer(node.point);
+      const Children c = children(node, search.bound);
+      if (c.near != kNoNode) {
+        if (c.far != kNoNode) {
+          if (top < kStackSize) {
+            push_far(c, kNoNode);
+          } else {
+            CellBound near_cell = cell;
+            near_cell.set(c.axis, c.near_gap, c.near_square, c.near_distance);
+            searchFrom(c.near, near_cell, search);
+            if (c.far_distance <= search.bound) {
+              cell.set(c.axis, c.far_gap, c.far_square, c.far_distance);
+              n = c.far;
+              continue;
+            }
+            if (next_pending()) continue;
+            return;
+          }
+        }
+        cell.set(c.axis, c.near_gap, c.near_square, c.near_distance);
+        n = c.near;
+        continue;
+      }
+      if (c.far != kNoNode) {
+        cell.set(c.axis, c.far_gap, c.far_square, c.far_distance);
+        n = c.far;
+        continue;
+      }
+    }
+    if (!next_pending()) return;
+  }
 }
 
-}  // namespace
-
-// Visits subtree n, whose cell (search.cell) is within the search bound. Children are visited
-// nearer first, each only if its cell is still within the bound.
-void IncrementalKdTree::searchNearest(NodeIndex n, KnnSearch& search) const {
-  const Node& node = nodes_[n];
-  if (!node.has_valid) return;
-  if (!node.point_deleted) search.offer(node.point);
-
-  // The children's cells differ from this one on the split axis only.
-  const int axis = node.axis;
-  const float q = search.query[axis];
-  const float lo = search.cell.lo[axis];
-  const float hi = search.cell.hi[axis];
-  const float gap = search.gaps[axis];
-  const float left_hi = std::min(hi, node.left_max);
-  const float right_lo = std::max(lo, node.right_min);
-  const float left_gap = squaredGap(lo, left_hi, q);
-  const float right_gap = squaredGap(right_lo, hi, q);
-  const float left_distance = node.left == kNoNode ? kInfinity : search.distanceWithGap(axis, left_gap);
-  const float right_distance = node.right == kNoNode ? kInfinity : search.distanceWithGap(axis, right_gap);
-  // Visits a child with the cell bound it changes (hi for the left child, lo for the right one)
-  // set, then restores the cell.
-  const auto visit = [&](NodeIndex child, float distance, float& cell_bound, float child_bound,
-                         float child_gap) {
-    if (child == kNoNode || distance > search.bound) return;
-    const float saved_bound = cell_bound;
-    cell_bound = child_bound;
-    search.gaps[axis] = child_gap;
-    searchNearest(child, search);
-    cell_bound = saved_bound;
-    search.gaps[axis] = gap;
-  };
-  if (left_distance <= right_distance) {
-    visit(node.left, left_distance, search.cell.hi[axis], left_hi, left_gap);
-    visit(node.right, right_distance, search.cell.lo[axis], right_lo, right_gap);
-  } else {
-    visit(node.right, right_distance, search.cell.lo[axis], right_lo, right_gap);
-    visit(node.left, left_distance, search.cell.hi[axis], left_hi, left_gap);
-  }
+template <typename Search>
+void IncrementalKdTree::search(Search& search) const {
+  if (root_ == kNoNode) return;
+  const CellBound bound = CellBound::of(bounds_, search.query);
+  if (bound.distance <= search.bound) searchFrom(root_, bound, search);
 }
 
 void IncrementalKdTree::nearest(const Vec3f& query, int k, std::vector<Vec3f>& points,
@@ -563,32 +779,22 @@ void IncrementalKdTree::nearest(const Vec3f& query, int k, std::vector<Vec3f>& p
   points.clear();
   squared_distances.clear();
   if (k == 0 || !isFinite(query) || size() == 0) return;
-  points.resize(static_cast<std::size_t>(k));
-  squared_distances.resize(static_cast<std::size_t>(k));
-  KnnSearch search{query, k, max_distance * max_distance, points.data(), squared_distances.data()};
-  search.cell = bounds_;
-  for (int axis = 0; axis < 3; ++axis)
-    search.gaps[axis] = squaredGap(bounds_.lo[axis], bounds_.hi[axis], query[axis]);
-  if (search.distanceWithGap(0, search.gaps[0]) <= search.bound) searchNearest(root_, search);
-  points.resize(static_cast<std::size_t>(search.count));
-  squared_distances.resize(static_cast<std::size_t>(search.count));
-}
-
-void IncrementalKdTree::searchRadius(NodeIndex n, const Cell& cell, const Vec3f& query, float squared_radius,
-                                     std::vector<Vec3f>& out) const {
-  if (n == kNoNode || cellDistance(cell.lo, cell.hi, query) > squared_radius) return;
-  const Node& node = nodes_[n];
-  if (!node.has_valid) return;
-  if (!node.point_deleted && squaredDistance(node.point, query) <= squared_radius) out.push_back(node.point);
-  searchRadius(node.left, leftCell(cell, node), query, squared_radius, out);
-  searchRadius(node.right, rightCell(cell, node), query, squared_radius, out);
+  const auto slots = static_cast<std::size_t>(std::min<std::size_t>(static_cast<std::size_t>(k), size()));
+  points.resize(slots);
+  squared_distances.resize(slots);
+  KnnSearch knn{query, static_cast<int>(slots), max_distance * max_distance, points.data(),
+                squared_distances.data()};
+  search(knn);
+  points.resize(static_cast<std::size_t>(knn.count));
+  squared_distances.resize(static_cast<std::size_t>(knn.count));
 }
 
 void IncrementalKdTree::radiusSearch(const Vec3f& query, float radius, std::vector<Vec3f>& points) const {
   requireNonNegative(radius, "radius");
   points.clear();
   if (!isFinite(query)) return;
-  searchRadius(root_, bounds_, query, radius * radius, points);
+  RadiusSearch radius_search{query, radius * radius, &points};
+  search(radius_search);
   std::sort(points.begin(), points.end(), [&query](const Vec3f& a, const Vec3f& b) {
     return nearerThan(squaredDistance(a, query), a, squaredDistance(b, query), b);
   });

@@ -69,7 +69,7 @@ class IncrementalKdTree {
 
   /// Replaces the content with `points`, as one balanced tree. Non-finite points are skipped
   /// (counted in skippedPointCount()).
-  void build(std::vector<Vec3f> points);
+  void build(const std::vector<Vec3f>& points);
   /// Adds each point as its own node (duplicates are kept). Non-finite points are skipped.
   void insert(const std::vector<Vec3f>& points);
   /// On-tree downsampling: for each point in turn, the voxel of side `voxel` (metres, cells
@@ -125,7 +125,8 @@ class IncrementalKdTree {
   // What a search reads, 32 bytes: a search touches one such block per visited node and decides
   // which children to visit from it alone. The children's extents along the split axis bound
   // the region (cell) a subtree's points lie in; they are conservative (a deletion does not
-  // shrink them, a rebuild makes them exact again).
+  // shrink them, a rebuild makes them exact again). An absent child has the empty extent
+  // (left_max -inf, right_min +inf).
   struct alignas(32) Node {
     Vec3f point = Vec3f::Zero();
     NodeIndex left = kNoNode;
@@ -148,19 +149,23 @@ class IncrementalKdTree {
     Vec3f hi;
   };
 
+  // A point as a rebuild moves it around: 16 bytes, trivially copyable.
+  struct alignas(16) BuildPoint {
+    float c[4];
+    static BuildPoint of(const Vec3f& p) { return {{p.x(), p.y(), p.z(), 0.0f}}; }
+    Vec3f point() const { return {c[0], c[1], c[2]}; }
+  };
+
   // Result of modifying a subtree: its (possibly new) root and the change of its node count
-  // (+1 for an insertion; a rebuild drops the deleted nodes).
+  // (a rebuild drops the deleted nodes).
   struct Outcome {
     NodeIndex root;
     std::int64_t size_change;
   };
-  // A freshly built subtree and the bounding box of its points.
-  struct Built {
-    NodeIndex root;
-    Cell extent;
-  };
 
   struct KnnSearch;
+  struct RadiusSearch;
+  struct CellBound;
 
   Cell leftCell(const Cell& cell, const Node& node) const;
   Cell rightCell(const Cell& cell, const Node& node) const;
@@ -170,13 +175,19 @@ class IncrementalKdTree {
   void markTreeDeleted(NodeIndex n);
   void setValid(NodeIndex n, std::uint32_t valid);
   bool violatesCriteria(NodeIndex n) const;
-  bool violatesCriteria(NodeIndex n, std::uint32_t left_size) const;
+  bool violatesCriteria(const Counts& counts, std::uint32_t left_size) const;
   Outcome replaceByRebuild(NodeIndex n);
-  Built rebuild(NodeIndex n);
-  void gatherAndFree(NodeIndex n);
-  Built buildBalanced(std::size_t begin, std::size_t end);
+  // Where a rebuild's gathering writes, and the bounding box of the points gathered so far.
+  struct Gathering {
+    BuildPoint* points;
+    NodeIndex* slots;
+    Cell cell;
+  };
+  void gather(NodeIndex n, bool deleted, Gathering& gathering) const;
+  NodeIndex buildBalanced(BuildPoint* points, std::uint32_t count, const Cell& cell, Cell& extent,
+                          std::uint8_t leaf_axis);
+  void relink(NodeIndex parent, NodeIndex old_child, NodeIndex new_child);
 
-  Outcome insertInto(NodeIndex n, const Vec3f& p, bool may_rebuild);
   void insertOne(const Vec3f& p);
   template <typename Region>
   std::size_t markDeleted(NodeIndex n, const Cell& cell, const Region& region);
@@ -187,9 +198,10 @@ class IncrementalKdTree {
   template <typename Region>
   void collectIn(NodeIndex n, const Cell& cell, const Region& region, std::vector<Vec3f>& out) const;
 
-  void searchNearest(NodeIndex n, KnnSearch& search) const;
-  void searchRadius(NodeIndex n, const Cell& cell, const Vec3f& query, float squared_radius,
-                    std::vector<Vec3f>& out) const;
+  template <typename Search>
+  void search(Search& search) const;
+  template <typename Search>
+  void searchFrom(NodeIndex start, const CellBound& start_bound, Search& search) const;
   int heightOf(NodeIndex n) const;
   Counts validateSubtree(NodeIndex n, const Cell& cell, bool under_tree_deleted,
                          std::vector<bool>& seen) const;
@@ -202,8 +214,13 @@ class IncrementalKdTree {
   NodeIndex root_ = kNoNode;
   Cell bounds_ = {Vec3f::Constant(std::numeric_limits<float>::infinity()),
                   Vec3f::Constant(-std::numeric_limits<float>::infinity())};  // holds every point
-  std::vector<Vec3f> scratch_points_;  // rebuild buffer, kept to avoid reallocating
-  std::vector<Vec3f> voxel_points_;    // downsampling buffer
+  // Buffers of the modifications, kept to avoid reallocating: an insertion's path, a rebuild's
+  // points and the slots its new nodes take, the points of a downsampling voxel.
+  std::vector<NodeIndex> path_;
+  std::vector<BuildPoint> scratch_points_;
+  std::vector<NodeIndex> scratch_slots_;
+  std::size_t next_slot_ = 0;
+  std::vector<Vec3f> voxel_points_;
   std::size_t rebuild_count_ = 0;
   std::size_t skipped_point_count_ = 0;
 };
