@@ -158,7 +158,10 @@ const Command& MpcController::brake(const msgs::Odometry& odom, const msgs::Corr
 
 const Command& MpcController::brakeFrom(const msgs::Odometry& odom, const msgs::Corridor* corridor,
                                         FallbackCause cause, TimeNs now, bool try_corridor, bool after_failed_solve) {
-  if (!validOdometry(odom)) return levelHover(odom, FallbackCause::InvalidOdometry, now);
+  // Before the estimator is ready there is no estimate by design: that stays the cause.
+  if (!validOdometry(odom)) {
+    return levelHover(odom, cause == FallbackCause::LioNotReady ? cause : FallbackCause::InvalidOdometry, now);
+  }
   // After a failed tracking solve of this tick the command already counts that solve.
   if (!after_failed_solve) beginCommand(now);
   command_.cause = cause;

@@ -319,6 +319,18 @@ TEST(Fallbacks, InvalidOdometryLevelsTheAttitude) {
   EXPECT_TRUE(testing::commandIsBounded(blind, config.flatness));
 }
 
+TEST(Fallbacks, BeforeTheEstimatorIsReadyTheCauseStaysNotReady) {
+  const ControllerConfig config;
+  MpcController mpc(config);
+  msgs::Odometry none;
+  none.position = Vec3::Constant(kNaN);
+  const Command& cmd = mpc.brake(none, nullptr, FallbackCause::LioNotReady, 0);
+  EXPECT_EQ(cmd.cause, FallbackCause::LioNotReady);
+  EXPECT_EQ(cmd.mode, CommandMode::LevelHover);
+  const Command& other = mpc.brake(none, nullptr, FallbackCause::StaleMap, 0);
+  EXPECT_EQ(other.cause, FallbackCause::InvalidOdometry);
+}
+
 TEST(Fallbacks, CauseNamesAreDistinct) {
   std::set<std::string> names;
   for (int c = 0; c < kFallbackCauseCount; ++c) names.insert(toString(static_cast<FallbackCause>(c)));
