@@ -5,4 +5,5 @@ target_compile_definitions(slopenav PRIVATE SLOPENAV_CONFIG_DIR="${SLOPENAV_CONF
 target_link_libraries(slopenav PRIVATE slopenav::bench_map)
 target_link_libraries(slopenav PRIVATE slopenav::bench_sim)
 target_link_libraries(slopenav PRIVATE slopenav::bench_lio)
+target_link_libraries(slopenav PRIVATE slopenav::bench_plan)
 slopenav_target_defaults(slopenav)

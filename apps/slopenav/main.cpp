@@ -8,6 +8,7 @@
 
 #include "bench_lio.hpp"
 #include "bench_map.hpp"
+#include "bench_plan.hpp"
 #include "bench_sim.hpp"
 #include "commands.hpp"
 #include "slopenav/common/config.hpp"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   bench->require_subcommand(1);
   // Each subcommand registers itself here (one line per command, defined in its own file).
   slopenav::bench::addBenchMapCommand(*bench);
+  slopenav::bench::addBenchPlanCommand(*bench, options.config_dir);
   slopenav::bench::addBenchSimCommand(*bench);
   slopenav::bench::addBenchLioCommand(*bench, options.config_dir);
   (void)bench;

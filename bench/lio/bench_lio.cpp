@@ -1,6 +1,5 @@
 #include "bench_lio.hpp"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +8,7 @@
 
 #include "bench_lio_estimator.hpp"
 #include "kdtree_bench.hpp"
+#include "machine_load.hpp"
 
 namespace slopenav::bench {
 
@@ -28,14 +28,6 @@ struct BenchLioOptions {
   bool skip_flights = false;
   bool skip_kdtree = false;
 };
-
-/// The 1-minute load average, to say how busy the shared machine was (null where unknown).
-nlohmann::json loadAverage() {
-  std::ifstream in("/proc/loadavg");
-  double one_minute = 0.0;
-  if (in >> one_minute) return one_minute;
-  return nullptr;
-}
 
 void runBenchLio(BenchLioOptions o, const std::filesystem::path& config_dir) {
   o.estimator.config_dir = config_dir;

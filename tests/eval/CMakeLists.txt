@@ -8,3 +8,8 @@ add_test(NAME ReportRendersInChromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_report.sh $<TARGET_FILE:slopenav> ${PROJECT_SOURCE_DIR}/web
                  ${CMAKE_CURRENT_BINARY_DIR}/report_check)
 set_tests_properties(ReportRendersInChromium PROPERTIES TIMEOUT 600)
+
+# Every `slopenav bench` subject on a short workload: it runs and prints the issues' figures.
+add_test(NAME BenchCommandsPrintTheirFigures
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.sh $<TARGET_FILE:slopenav> ${CMAKE_CURRENT_BINARY_DIR}/bench_check)
+set_tests_properties(BenchCommandsPrintTheirFigures PROPERTIES TIMEOUT 600)

@@ -81,22 +81,11 @@ void addTimes(nlohmann::json& j, const std::string& prefix, const std::string& s
 
 }  // namespace
 
-nlohmann::json benchFrontend(const std::vector<FrontendProblem>& problems, const planning::PlannerConfig& config,
-                             int repetitions) {
-  const planning::JoystickMapping joystick(config.joystick);
-  planning::ReferencePathSearch path_search(config.path_search);
-  planning::CorridorGenerator corridor(config.corridor);
-  PathSearchResult path;
-  CorridorResult sfc;
+struct FrontendTimer::State {
+  State(const planning::PlannerConfig& config, int reps)
+      : repetitions(reps), joystick(config.joystick), path_search(config.path_search), corridor(config.corridor) {}
 
-  std::vector<double> path_ms, path_nodes, scratch;
-  std::map<std::string, int> path_status;
-  int start_escapes = 0, goal_relocations = 0, goal_truncations = 0;
-  CorridorTimes frontier, unknown;
-  std::vector<double> rotated, tightened, min_applied_shrink;
-  int reduced_corridors = 0;
-
-  const auto timeCorridor = [&](const FrontendProblem& p, ObstacleCells which, CorridorTimes& out) {
+  void timeCorridor(const FrontendProblem& p, ObstacleCells which, CorridorTimes& out) {
     CollectTimingMap map(*p.map);
     std::vector<double> total, cut;
     for (int r = 0; r < repetitions; ++r) {
@@ -111,39 +100,68 @@ nlohmann::json benchFrontend(const std::vector<FrontendProblem>& problems, const
     ++out.status[planning::toString(sfc.status)];
     out.points.push_back(sfc.obstacle_points);
     if (sfc.ok()) out.faces.push_back(static_cast<double>(sfc.corridor.faces.size()));
-  };
-
-  for (const FrontendProblem& p : problems) {
-    const planning::LocalGoal goal = joystick.map(p.joystick, p.odometry.position, yawOf(p.odometry.orientation));
-    path_ms.push_back(problemMs(repetitions, scratch, [&] {
-      path_search.search(*p.map, p.odometry.position, goal, p.odometry.stamp, path);
-    }));
-    path_nodes.push_back(path.start_escape.nodes_expanded + path.goal_escape.nodes_expanded);
-    ++path_status[planning::toString(path.status)];
-    start_escapes += path.start_inflated && path.start_escape.found();
-    goal_relocations += path.goal_escape.found();
-    goal_truncations += path.usable() && path.goal_truncated;
-    if (!path.usable()) continue;
-    timeCorridor(p, ObstacleCells::OccupiedAndUnknown, unknown);
-    timeCorridor(p, ObstacleCells::OccupiedAndFrontier, frontier);  // last: `sfc` keeps this one
-    rotated.push_back(sfc.rotated_planes);
-    tightened.push_back(sfc.box_tightenings);
-    if (sfc.ok()) {
-      min_applied_shrink.push_back(sfc.min_applied_shrink);
-      reduced_corridors += sfc.reduced_faces > 0;
-    }
   }
 
+  int repetitions;
+  planning::JoystickMapping joystick;
+  planning::ReferencePathSearch path_search;
+  planning::CorridorGenerator corridor;
+  PathSearchResult path;
+  CorridorResult sfc;
+
+  std::size_t problems = 0;
+  std::vector<double> path_ms, path_nodes, scratch;
+  std::map<std::string, int> path_status;
+  int start_escapes = 0, goal_relocations = 0, goal_truncations = 0;
+  CorridorTimes frontier, unknown;
+  std::vector<double> rotated, tightened, min_applied_shrink;
+  int reduced_corridors = 0;
+};
+
+FrontendTimer::FrontendTimer(const planning::PlannerConfig& config, int repetitions)
+    : state_(std::make_unique<State>(config, repetitions)) {}
+
+FrontendTimer::~FrontendTimer() = default;
+
+void FrontendTimer::add(const FrontendProblem& p) {
+  State& s = *state_;
+  ++s.problems;
+  const planning::LocalGoal goal = s.joystick.map(p.joystick, p.odometry.position, yawOf(p.odometry.orientation));
+  s.path_ms.push_back(problemMs(s.repetitions, s.scratch, [&] {
+    s.path_search.search(*p.map, p.odometry.position, goal, p.odometry.stamp, s.path);
+  }));
+  s.path_nodes.push_back(s.path.start_escape.nodes_expanded + s.path.goal_escape.nodes_expanded);
+  ++s.path_status[planning::toString(s.path.status)];
+  s.start_escapes += s.path.start_inflated && s.path.start_escape.found();
+  s.goal_relocations += s.path.goal_escape.found();
+  s.goal_truncations += s.path.usable() && s.path.goal_truncated;
+  if (!s.path.usable()) return;
+  s.timeCorridor(p, ObstacleCells::OccupiedAndUnknown, s.unknown);
+  s.timeCorridor(p, ObstacleCells::OccupiedAndFrontier, s.frontier);  // last: `sfc` keeps this one
+  s.rotated.push_back(s.sfc.rotated_planes);
+  s.tightened.push_back(s.sfc.box_tightenings);
+  if (s.sfc.ok()) {
+    s.min_applied_shrink.push_back(s.sfc.min_applied_shrink);
+    s.reduced_corridors += s.sfc.reduced_faces > 0;
+  }
+}
+
+nlohmann::json FrontendTimer::report() const {
+  const State& s = *state_;
+  const CorridorTimes& frontier = s.frontier;
+  const CorridorTimes& unknown = s.unknown;
   nlohmann::json j;
-  j["problems"] = problems.size();
-  j["repetitions"] = repetitions;
-  addTimes(j, "path", "", path_ms);
-  j["path_bfs_nodes_p99"] = quantile(path_nodes, 0.99);
-  j["path_bfs_nodes_max"] = summarize(path_nodes).max;
-  j["path_status"] = path_status;
-  j["path_start_escapes"] = start_escapes;
-  j["path_goal_relocations"] = goal_relocations;
-  j["path_goal_truncations"] = goal_truncations;
+  j["problems"] = s.problems;
+  j["repetitions"] = s.repetitions;
+  if (s.path_ms.empty()) return j;
+  addTimes(j, "path", "", s.path_ms);
+  j["path_bfs_nodes_p99"] = quantile(s.path_nodes, 0.99);
+  j["path_bfs_nodes_max"] = summarize(s.path_nodes).max;
+  j["path_status"] = s.path_status;
+  j["path_start_escapes"] = s.start_escapes;
+  j["path_goal_relocations"] = s.goal_relocations;
+  j["path_goal_truncations"] = s.goal_truncations;
+  if (frontier.ms.empty()) return j;
   addTimes(j, "sfc", "", frontier.ms);
   addTimes(j, "sfc", "_all_unknown", unknown.ms);
   addTimes(j, "sfc_cut", "", frontier.cut_ms);
@@ -154,18 +172,26 @@ nlohmann::json benchFrontend(const std::vector<FrontendProblem>& problems, const
   j["sfc_points_max"] = summarize(frontier.points).max;
   j["sfc_points_median_all_unknown"] = median(unknown.points);
   j["sfc_faces_median"] = median(frontier.faces);
-  j["sfc_rotated_planes_mean"] = mean(rotated);
-  j["sfc_box_tightenings_mean"] = mean(tightened);
+  j["sfc_rotated_planes_mean"] = mean(s.rotated);
+  j["sfc_box_tightenings_mean"] = mean(s.tightened);
   // How close the corridors let the drone come to an obstacle cube (the drone's radius unless a
   // face had to be reduced because the seed was closer than that).
-  j["sfc_reduced_corridors"] = reduced_corridors;
-  if (!min_applied_shrink.empty()) {
-    j["sfc_min_applied_shrink_median"] = median(min_applied_shrink);
-    j["sfc_min_applied_shrink_min"] = *std::min_element(min_applied_shrink.begin(), min_applied_shrink.end());
+  j["sfc_reduced_corridors"] = s.reduced_corridors;
+  if (!s.min_applied_shrink.empty()) {
+    j["sfc_min_applied_shrink_median"] = median(s.min_applied_shrink);
+    j["sfc_min_applied_shrink_min"] = *std::min_element(s.min_applied_shrink.begin(), s.min_applied_shrink.end());
   }
   j["sfc_status"] = frontier.status;
   j["sfc_status_all_unknown"] = unknown.status;
   return j;
+}
+
+
+nlohmann::json benchFrontend(const std::vector<FrontendProblem>& problems, const planning::PlannerConfig& config,
+                             int repetitions) {
+  FrontendTimer timer(config, repetitions);
+  for (const FrontendProblem& p : problems) timer.add(p);
+  return timer.report();
 }
 
 nlohmann::json benchFrontendSynthetic(const planning::PlannerConfig& config, const SyntheticFlightOptions& options,

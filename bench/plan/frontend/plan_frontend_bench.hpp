@@ -23,10 +23,26 @@ struct FrontendProblem {
   msgs::JoystickCommand joystick;
 };
 
-/// Replays every problem `repetitions` times and reports compute times (ms; a problem's time is
-/// the median of its repetitions, the statistics are over problems) and what the stages
-/// returned: path_ms_median / p99, sfc_ms_median / p99, sfc_ms_median_all_unknown / p99, their
-/// ratio, point and face counts, and status counts.
+/// Times frontend problems one at a time, as they come (from a live flight, or a list): each is
+/// solved `repetitions` times (a problem's time is the median of its repetitions, the
+/// statistics are over problems). report(): path_ms_median / p99, sfc_ms_median / p99,
+/// sfc_ms_median_all_unknown / p99, their ratio, point and face counts, and status counts.
+class FrontendTimer {
+ public:
+  FrontendTimer(const planning::PlannerConfig& config, int repetitions);
+  ~FrontendTimer();
+  FrontendTimer(const FrontendTimer&) = delete;
+  FrontendTimer& operator=(const FrontendTimer&) = delete;
+
+  void add(const FrontendProblem& problem);
+  nlohmann::json report() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+/// A FrontendTimer over a list of problems.
 nlohmann::json benchFrontend(const std::vector<FrontendProblem>& problems, const planning::PlannerConfig& config,
                              int repetitions);
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include <spdlog/spdlog.h>
@@ -110,31 +111,21 @@ msgs::ReferencePath buildPath(const Vec3& from, const Vec3& direction, const Cor
   return path;
 }
 
-struct RecordedQp {
-  std::size_t matrix_version = 0;
-  qp::Vector q, l, u;
-  double cost_constant = 0.0;
-};
-
-struct Recording {
-  qp::Matrix P;
-  std::vector<qp::Matrix> constraint_matrices;
-  std::vector<RecordedQp> ticks;
-  std::vector<double> track_ms;
-  std::vector<double> faces;
-  std::array<int, control::kFallbackCauseCount> fallbacks{};
+/// The synthetic approach's recording, with what only it knows.
+struct Approach {
+  QpRecording qps;
   double min_obstacle_distance = std::numeric_limits<double>::infinity();
   int corridor_updates = 0;
 };
 
 /// One closed-loop flight; the QPs are recorded, and each tick's track() time.
-Recording recordApproach(const control::ControllerConfig& config, const QpBenchOptions& options) {
+Approach recordApproach(const control::ControllerConfig& config, const QpBenchOptions& options) {
   Rng rng(options.seed);
   Rng forest_rng = rng.fork(1);
   Rng gust_rng = rng.fork(2);
   const std::vector<Vec3> obstacles = makeForest(forest_rng, options);
   control::MpcController mpc(config);
-  Recording rec;
+  Approach rec;
   KinematicState state;
   state.position = Vec3(0.0, 0.0, kFlightHeight);
   Vec3 gust = Vec3::Zero();
@@ -158,17 +149,7 @@ Recording recordApproach(const control::ControllerConfig& config, const QpBenchO
     odom.orientation = Quat::FromTwoVectors(Vec3::UnitZ(), state.acceleration + Vec3(0.0, 0.0, kGravity));
     Stopwatch watch;
     const Command& cmd = mpc.track(odom, path, corridor, now);
-    rec.track_ms.push_back(watch.elapsedMs());
-    ++rec.fallbacks[static_cast<std::size_t>(cmd.cause)];
-    rec.faces.push_back(static_cast<double>(corridor.faces.size()));
-
-    const control::MpcProblem& problem = mpc.problem();
-    if (rec.constraint_matrices.empty() || rec.constraint_matrices.back() != problem.constraintMatrix()) {
-      rec.constraint_matrices.push_back(problem.constraintMatrix());
-    }
-    if (rec.P.size() == 0) rec.P = problem.hessian();
-    rec.ticks.push_back({rec.constraint_matrices.size() - 1, problem.gradient(), problem.lower(), problem.upper(),
-                         problem.costConstant(state, cmd.references)});
+    rec.qps.add(mpc, cmd, watch.elapsedMs(), corridor.faces.size());
 
     // The vehicle flies the first step of the plan, pushed by a gust (an Ornstein-Uhlenbeck
     // acceleration of about 0.5 m/s^2).
@@ -180,42 +161,65 @@ Recording recordApproach(const control::ControllerConfig& config, const QpBenchO
   return rec;
 }
 
-qp::DenseQp qpOf(const Recording& rec, const RecordedQp& tick) {
-  return {rec.P, tick.q, rec.constraint_matrices[tick.matrix_version], tick.l, tick.u};
+}  // namespace
+
+void QpRecording::add(const control::MpcController& controller, const Command& command, double track_ms,
+                      std::size_t corridor_faces) {
+  track_ms_.push_back(track_ms);
+  ++causes_[static_cast<std::size_t>(command.cause)];
+  faces_.push_back(static_cast<double>(corridor_faces));
+  const control::MpcProblem& problem = controller.problem();
+  if (constraint_matrices_.empty() || constraint_matrices_.back() != problem.constraintMatrix()) {
+    constraint_matrices_.push_back(problem.constraintMatrix());
+  }
+  if (P_.size() == 0) P_ = problem.hessian();
+  ticks_.push_back({constraint_matrices_.size() - 1, problem.gradient(), problem.lower(), problem.upper(),
+                    problem.costConstant(command.predicted.front(), command.references)});
 }
 
-}  // namespace
+qp::DenseQp QpRecording::qpOf(const Tick& tick) const {
+  return {P_, tick.q, constraint_matrices_[tick.matrix_version], tick.l, tick.u};
+}
 
 nlohmann::json benchQp(const control::ControllerConfig& config, const QpBenchOptions& options) {
   spdlog::info("bench qp: recording {} MPC ticks of an approach to a barrier", options.ticks);
-  Recording rec = recordApproach(config, options);
+  Approach rec = recordApproach(config, options);
   // The flight is deterministic: fly it again to take each tick's median track() time.
-  std::vector<std::vector<double>> track_samples(rec.track_ms.size());
-  for (std::size_t k = 0; k < rec.track_ms.size(); ++k) track_samples[k].push_back(rec.track_ms[k]);
+  std::vector<double>& track_ms = rec.qps.trackMs();
+  std::vector<std::vector<double>> track_samples(track_ms.size());
+  for (std::size_t k = 0; k < track_ms.size(); ++k) track_samples[k].push_back(track_ms[k]);
   for (int replay = 1; replay < options.replays; ++replay) {
-    const Recording again = recordApproach(config, options);
-    for (std::size_t k = 0; k < again.track_ms.size(); ++k) track_samples[k].push_back(again.track_ms[k]);
+    Approach again = recordApproach(config, options);
+    for (std::size_t k = 0; k < track_ms.size(); ++k) track_samples[k].push_back(again.qps.trackMs()[k]);
   }
-  for (std::size_t k = 0; k < rec.track_ms.size(); ++k) rec.track_ms[k] = median(track_samples[k]);
-  const auto n = rec.P.rows();
-  const auto m = rec.constraint_matrices.front().rows();
-  const std::size_t ticks = rec.ticks.size();
+  for (std::size_t k = 0; k < track_ms.size(); ++k) track_ms[k] = median(track_samples[k]);
+  nlohmann::json out = rec.qps.replay(config, options.replays, options.oracle_every);
+  out["corridor_updates"] = rec.corridor_updates;
+  out["min_obstacle_distance_m"] = rec.min_obstacle_distance;
+  return out;
+}
+
+nlohmann::json QpRecording::replay(const control::ControllerConfig& config, int replays, int oracle_every) const {
+  if (ticks_.empty()) throw std::runtime_error("bench plan: no QP was recorded");
+  const auto n = P_.rows();
+  const auto m = constraint_matrices_.front().rows();
+  const std::size_t ticks = ticks_.size();
 
   // Our solver as the controller runs it: one persistent, warm-started instance.
   std::vector<std::vector<double>> warm_ms(ticks);
   std::vector<double> iterations, solved_flags, polished_flags, violations;
   std::vector<qp::Vector> solutions(ticks);
   std::vector<qp::SolveStatus> statuses(ticks);
-  for (int replay = 0; replay < options.replays; ++replay) {
+  for (int replay = 0; replay < replays; ++replay) {
     qp::AdmmSolver solver(n, m, config.mpc.solver);
-    solver.setMatrices(rec.P, rec.constraint_matrices.front());
+    solver.setMatrices(P_, constraint_matrices_.front());
     std::size_t version = 0;
     for (std::size_t k = 0; k < ticks; ++k) {
-      const RecordedQp& tick = rec.ticks[k];
+      const Tick& tick = ticks_[k];
       Stopwatch watch;
       if (tick.matrix_version != version) {
         version = tick.matrix_version;
-        solver.setConstraintMatrix(rec.constraint_matrices[version]);
+        solver.setConstraintMatrix(constraint_matrices_[version]);
       }
       solver.setVectors(tick.q, tick.l, tick.u);
       const qp::SolveResult r = solver.solve();
@@ -226,7 +230,7 @@ nlohmann::json benchQp(const control::ControllerConfig& config, const QpBenchOpt
         polished_flags.push_back(r.polished ? 1.0 : 0.0);
         solutions[k] = solver.solution();
         statuses[k] = r.status;
-        if (r.status == qp::SolveStatus::Solved) violations.push_back(qpOf(rec, tick).constraintViolation(solver.solution()));
+        if (r.status == qp::SolveStatus::Solved) violations.push_back(qpOf(tick).constraintViolation(solver.solution()));
       }
     }
   }
@@ -235,10 +239,10 @@ nlohmann::json benchQp(const control::ControllerConfig& config, const QpBenchOpt
 
   // The released code's way: a new solver every tick, cold.
   std::vector<double> rebuilt_ms, rebuilt_iterations;
-  for (const RecordedQp& tick : rec.ticks) {
+  for (const Tick& tick : ticks_) {
     Stopwatch watch;
     qp::AdmmSolver fresh(n, m, config.mpc.solver);
-    fresh.setMatrices(rec.P, rec.constraint_matrices[tick.matrix_version]);
+    fresh.setMatrices(P_, constraint_matrices_[tick.matrix_version]);
     fresh.setVectors(tick.q, tick.l, tick.u);
     const qp::SolveResult r = fresh.solve();
     rebuilt_ms.push_back(watch.elapsedMs());
@@ -249,9 +253,9 @@ nlohmann::json benchQp(const control::ControllerConfig& config, const QpBenchOpt
   std::vector<double> ipopt_ms;
   double max_rel_err = 0.0, max_abs_err = 0.0, oracle_violation = 0.0;
   int oracle_problems = 0, oracle_failures = 0;
-  for (std::size_t k = 0; k < ticks; k += static_cast<std::size_t>(options.oracle_every)) {
+  for (std::size_t k = 0; k < ticks; k += static_cast<std::size_t>(oracle_every)) {
     if (statuses[k] != qp::SolveStatus::Solved) continue;
-    const qp::DenseQp problem = qpOf(rec, rec.ticks[k]);
+    const qp::DenseQp problem = qpOf(ticks_[k]);
     Stopwatch watch;
     const qp::ReferenceSolution ref = qp::solveWithIpopt(problem);
     ipopt_ms.push_back(watch.elapsedMs());
@@ -260,8 +264,8 @@ nlohmann::json benchQp(const control::ControllerConfig& config, const QpBenchOpt
       continue;
     }
     ++oracle_problems;
-    const double ours = problem.objective(solutions[k]) + rec.ticks[k].cost_constant;
-    const double theirs = ref.objective + rec.ticks[k].cost_constant;
+    const double ours = problem.objective(solutions[k]) + ticks_[k].cost_constant;
+    const double theirs = ref.objective + ticks_[k].cost_constant;
     max_abs_err = std::max(max_abs_err, std::abs(ours - theirs));
     max_rel_err = std::max(max_rel_err, std::abs(ours - theirs) / std::max(std::abs(theirs), 1.0));
     oracle_violation = std::max(oracle_violation, problem.constraintViolation(solutions[k]));
@@ -269,8 +273,8 @@ nlohmann::json benchQp(const control::ControllerConfig& config, const QpBenchOpt
 
   nlohmann::json fallbacks = nlohmann::json::object();
   for (int c = 1; c < control::kFallbackCauseCount; ++c) {
-    if (rec.fallbacks[static_cast<std::size_t>(c)] > 0) {
-      fallbacks[control::toString(static_cast<control::FallbackCause>(c))] = rec.fallbacks[static_cast<std::size_t>(c)];
+    if (causes_[static_cast<std::size_t>(c)] > 0) {
+      fallbacks[control::toString(static_cast<control::FallbackCause>(c))] = causes_[static_cast<std::size_t>(c)];
     }
   }
   const double qp_median = median(qp_ms);
@@ -299,13 +303,11 @@ nlohmann::json benchQp(const control::ControllerConfig& config, const QpBenchOpt
   out["qp_iterations_median_rebuilt"] = median(rebuilt_iterations);
   out["qp_iterations_p99_rebuilt"] = quantile(rebuilt_iterations, 0.99);
   out["warm_start_speedup"] = median(rebuilt_ms) / qp_median;
-  out["mpc_track_ms_median"] = median(rec.track_ms);
-  out["mpc_track_ms_p99"] = quantile(rec.track_ms, 0.99);
-  out["corridor_faces_median"] = median(rec.faces);
-  out["corridor_faces_max"] = *std::max_element(rec.faces.begin(), rec.faces.end());
-  out["corridor_updates"] = rec.corridor_updates;
+  out["mpc_track_ms_median"] = median(track_ms_);
+  out["mpc_track_ms_p99"] = quantile(track_ms_, 0.99);
+  out["corridor_faces_median"] = median(faces_);
+  out["corridor_faces_max"] = *std::max_element(faces_.begin(), faces_.end());
   out["fallbacks"] = fallbacks;
-  out["min_obstacle_distance_m"] = rec.min_obstacle_distance;
   return out;
 }
 

@@ -84,6 +84,8 @@ class NavigationStack {
   const planning::FrontendOutput& lastPlan() const { return plan_; }
   /// The controller's last command with its prediction; null before the first MPC tick.
   const control::Command* lastCommand() const { return last_command_; }
+  /// The MPC controller (its last QP, for benchmarks).
+  const control::MpcController& controller() const { return *controller_; }
   const NavTimings& timings() const { return timings_; }
   const FallbackStats& fallbacks() const { return fallbacks_; }
   const mapping::FrameStats& lastMapStats() const { return map_stats_; }

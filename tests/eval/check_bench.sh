@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Runs every `slopenav bench` subject on a short workload and checks that its JSON carries the
+# figures the issues ask for, each a number (a subject that broke, or lost a field, fails here
+# rather than in front of the person reproducing docs/benchmarks.md).
+# Usage: check_bench.sh <slopenav executable> <work folder>
+set -euo pipefail
+slopenav=$1 work=$2
+mkdir -p "$work"
+
+check() {  # check <name> <comma-separated fields> -- <command...>
+  local name=$1 fields=$2
+  shift 3
+  "$@" >"$work/$name.json" 2>"$work/$name.log" || { cat "$work/$name.log"; echo "$name: exit $?"; exit 1; }
+  node -e '
+    const [file, fields] = process.argv.slice(1);
+    const j = JSON.parse(require("fs").readFileSync(file, "utf8"));
+    const bad = fields.split(",").filter((k) => typeof j[k] !== "number" || !Number.isFinite(j[k]));
+    if (bad.length) { console.error(file + ": missing or not a finite number: " + bad.join(", ")); process.exit(1); }
+  ' "$work/$name.json" "$fields"
+  echo "$name: ok"
+}
+
+check plan qp_ms_median,qp_ms_p99,qp_iterations_median,qp_oracle_max_rel_obj_err,sfc_ms_median,sfc_ms_p99,sfc_ms_median_all_unknown,path_ms_median,tick_ms_p99 -- \
+  "$slopenav" bench plan --json --duration 3 --replays 1 --oracle-every 50
+check lio ate_rmse_m,drift_percent,scan_ms_median,scan_ms_p99,odom_rate_hz,kdtree_total_ms,nanoflann_dynamic_total_ms,kdtree_speedup_vs_nanoflann -- \
+  "$slopenav" bench lio --json --max-flight-s 3 --skip-static --kdtree-rounds 30 --kdtree-repetitions 1
+check map speedup_vs_octomap,update_ms_median,update_ms_p99 -- \
+  "$slopenav" bench map --json --duration 1
+check sim realtime_factor,raycast_rays_per_s,lidar_points_per_s,coverage_1s -- \
+  "$slopenav" bench sim --json --seconds 0.1 --repeats 1
