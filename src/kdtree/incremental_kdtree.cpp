@@ -538,34 +538,50 @@ std::size_t IncrementalKdTree::markDeleted(NodeIndex n, const Cell& cell, const 
   return deleted;
 }
 
-// Deletion, second pass over the same region: rebuilds the top-most subtrees that now break a
-// criterion. A subtree that passes is checked again after its children were rebuilt, since
-// dropping their deleted nodes changes its balance.
+// Deletion, second pass over the same region: finds the top-most subtrees that now break a
+// criterion, without rebuilding anything yet; returns subtree n's node count once they are
+// rebuilt. A subtree that passes is checked again with the counts its children will have once
+// their planned rebuilds dropped their deleted nodes, since that changes its balance; if it then
+// breaks a criterion it is rebuilt itself, in place of its descendants' planned rebuilds (a
+// subtree rebuilt first and then again inside its parent's rebuild would be wasted work).
 template <typename Region>
-IncrementalKdTree::Outcome IncrementalKdTree::rebuildViolating(NodeIndex n, const Cell& cell,
-                                                               const Region& region) {
-  if (n == kNoNode || region.isDisjointFrom(cell.lo, cell.hi)) return {n, 0};
-  if (violatesCriteria(n)) return replaceByRebuild(n);
-  const Node& node = nodes_[n];
-  if (node.tree_deleted) return {n, 0};  // too small to rebuild; its descendants are stale
-  const Cell left_cell = leftCell(cell, node);
-  const Cell right_cell = rightCell(cell, node);
-  const Outcome left = rebuildViolating(node.left, left_cell, region);
-  const Outcome right = rebuildViolating(nodes_[n].right, right_cell, region);
-  nodes_[n].left = left.root;
-  nodes_[n].right = right.root;
-  const std::int64_t change = left.size_change + right.size_change;
-  if (change == 0) return {n, 0};
-  counts_[n].size = static_cast<std::uint32_t>(counts_[n].size + change);
-  if (!violatesCriteria(n)) return {n, change};
-  const Outcome rebuilt = replaceByRebuild(n);
-  return {rebuilt.root, rebuilt.size_change + change};
+std::uint32_t IncrementalKdTree::planRebuilds(NodeIndex n, NodeIndex parent, const Cell& cell,
+                                              const Region& region) {
+  if (n == kNoNode) return 0;
+  const Counts counts = counts_[n];
+  if (region.isDisjointFrom(cell.lo, cell.hi)) return counts.size;
+  if (violatesCriteria(n)) {
+    planned_rebuilds_.push_back({n, parent});
+    return counts.valid;
+  }
+  const Node& node = nodes_[n];  // nothing is modified while planning: stays valid
+  if (node.tree_deleted) return counts.size;  // too small to rebuild; its descendants are stale
+  const std::size_t first_below = planned_rebuilds_.size();
+  const std::uint32_t left = planRebuilds(node.left, n, leftCell(cell, node), region);
+  const std::uint32_t right = planRebuilds(node.right, n, rightCell(cell, node), region);
+  const Counts after{1 + left + right, counts.valid};
+  if (after.size == counts.size) return counts.size;
+  if (violatesCriteria(after, left)) {
+    // Its own counts are still those of the nodes it holds, which is what the rebuild gathers.
+    planned_rebuilds_.resize(first_below);
+    planned_rebuilds_.push_back({n, parent});
+    return counts.valid;
+  }
+  counts_[n].size = after.size;
+  return after.size;
 }
 
 template <typename Region>
 std::size_t IncrementalKdTree::deleteRegion(const Region& region) {
   const std::size_t deleted = markDeleted(root_, bounds_, region);
-  if (deleted > 0) root_ = rebuildViolating(root_, bounds_, region).root;
+  if (deleted == 0) return 0;
+  planned_rebuilds_.clear();
+  planRebuilds(root_, kNoNode, bounds_, region);
+  // The planned subtrees are disjoint and none holds another's parent: each rebuild
+  // touches its own slots only (the whole tree, when planned, is the only one).
+  for (const PlannedRebuild& planned : planned_rebuilds_) {
+    relink(planned.parent, planned.node, replaceByRebuild(planned.node).root);
+  }
   return deleted;
 }
 
@@ -680,6 +696,10 @@ void IncrementalKdTree::searchFrom(NodeIndex start, const CellBound& start_bound
     c.far_distance = cell.distanceWith(c.axis, c.far_square);
     const NodeIndex near = left_first ? node.left : node.right;
     const NodeIndex far = left_first ? node.right : node.left;
+    // The nearer child is read right away; the farther one, if visited at all, only after the
+    // nearer subtree: its load starts now, so that it is in the cache by then (in a tree far
+    // larger than the cache, most visited nodes would otherwise be a miss each).
+    if (far != kNoNode) __builtin_prefetch(&nodes_[far]);
     if (c.near_distance <= search.bound) c.near = near;
     if (c.far_distance <= far_limit) c.far = far;
     return c;

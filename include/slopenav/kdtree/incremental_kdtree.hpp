@@ -192,7 +192,7 @@ class IncrementalKdTree {
   template <typename Region>
   std::size_t markDeleted(NodeIndex n, const Cell& cell, const Region& region);
   template <typename Region>
-  Outcome rebuildViolating(NodeIndex n, const Cell& cell, const Region& region);
+  std::uint32_t planRebuilds(NodeIndex n, NodeIndex parent, const Cell& cell, const Region& region);
   template <typename Region>
   std::size_t deleteRegion(const Region& region);
   template <typename Region>
@@ -221,6 +221,12 @@ class IncrementalKdTree {
   std::vector<NodeIndex> scratch_slots_;
   std::size_t next_slot_ = 0;
   std::vector<Vec3f> voxel_points_;
+  // The subtrees a deletion rebuilds (found first, then rebuilt), with their parents to relink.
+  struct PlannedRebuild {
+    NodeIndex node;
+    NodeIndex parent;  // kNoNode for the root
+  };
+  std::vector<PlannedRebuild> planned_rebuilds_;
   std::size_t rebuild_count_ = 0;
   std::size_t skipped_point_count_ = 0;
 };
