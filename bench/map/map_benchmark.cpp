@@ -74,7 +74,7 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
   mapping::OccupancyMap map(config);
   std::vector<double> update_ms;
   mapping::FrameTimes sum;
-  double points = 0.0, valid = 0.0, infinite = 0.0, blind = 0.0, cells = 0.0, changes = 0.0;
+  double points = 0.0, valid = 0.0, infinite = 0.0, blind = 0.0, traversed = 0.0, cells = 0.0, changes = 0.0;
   std::vector<std::vector<Vec3>> infinite_endpoints;
   for (const msgs::RegisteredFrame& f : frames) {
     const mapping::FrameStats s = map.insertFrame(f, pattern);
@@ -89,6 +89,7 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
     valid += static_cast<double>(s.points_received);
     infinite += static_cast<double>(s.infinite_points);
     blind += static_cast<double>(s.blind_points);
+    traversed += static_cast<double>(s.cells_traversed);
     cells += static_cast<double>(s.cells_updated);
     changes += static_cast<double>(s.state_changes);
     auto& ends = infinite_endpoints.emplace_back();
@@ -115,6 +116,7 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
   j["valid_points_per_frame"] = valid / n;
   j["infinite_points_per_frame"] = infinite / n;
   j["blind_points_per_frame"] = blind / n;
+  j["cells_traversed_per_frame"] = traversed / n;
   j["cells_updated_per_frame"] = cells / n;
   j["state_changes_per_frame"] = changes / n;
   j["update_ms_median"] = ours.median;

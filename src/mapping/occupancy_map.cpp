@@ -66,7 +66,8 @@ OccupancyMap::OccupancyMap(const MapConfig& config)
       frontier_offsets_(CellOffsets::block27(window_)),
       slide_threshold_cells_(static_cast<int>(std::floor(config_.window.slide_threshold / config_.resolution + 1e-9))),
       cells_(window_.cellCount()),
-      saturated_cells_(window_.brickCount(), 0) {
+      saturated_cells_(window_.brickCount(), 0),
+      updated_unsaturated_cells_(window_.brickCount(), 0) {
   for (int axis = 0; axis < 3; ++axis) known_in_layer_[axis].assign(static_cast<std::size_t>(window_.size()[axis]), 0);
   // A clipped ray crosses at most the sum of the window sides in cells.
   for (auto& slots : ray_cells_) slots.reserve(static_cast<std::size_t>(window_.size().sum()) + 1);
@@ -81,6 +82,7 @@ void OccupancyMap::reset(const Vec3& center) {
   window_.centerOn(cellIndexOf(center, config_.resolution));
   std::fill(cells_.begin(), cells_.end(), Cell{});
   std::fill(saturated_cells_.begin(), saturated_cells_.end(), 0);
+  std::fill(updated_unsaturated_cells_.begin(), updated_unsaturated_cells_.end(), 0);
   for (auto& layers : known_in_layer_) std::fill(layers.begin(), layers.end(), 0);
   inflation_.resetAll();
 }
@@ -128,6 +130,7 @@ void OccupancyMap::beginFrame() {
     if (c.stamp != frame_stamp_) c.stamp = 0;
   }
   stamp_sweep_position_ = (stamp_sweep_position_ + chunk) & (n - 1);
+  std::fill(updated_unsaturated_cells_.begin(), updated_unsaturated_cells_.end(), 0);
 }
 
 void OccupancyMap::update(Cell& cell, std::uint32_t slot, bool hit, FrameStats& stats) {
@@ -138,10 +141,13 @@ void OccupancyMap::update(Cell& cell, std::uint32_t slot, bool hit, FrameStats& 
   ++stats.cells_updated;
   stats.cells_hit += hit ? 1 : 0;
   const LogOdds saturation = model_.clampMin();
+  const std::uint32_t brick = window_.brickOfSlot(slot);
   if ((before == saturation) != (after == saturation)) {
-    std::uint8_t& n = saturated_cells_[window_.brickOfSlot(slot)];
+    std::uint8_t& n = saturated_cells_[brick];
     n = static_cast<std::uint8_t>(after == saturation ? n + 1 : n - 1);
   }
+  // Now updated, the cell is counted once: by saturated_cells_ if at the clamp, here otherwise.
+  if (after != saturation) ++updated_unsaturated_cells_[brick];
   const Occupancy from = model_.classify(before);
   const Occupancy to = model_.classify(after);
   if (from != to) changes_.push_back({slot, from, to});
@@ -160,8 +166,9 @@ void OccupancyMap::collectRayCells(const Ray& ray, std::vector<std::uint32_t>& s
       return true;
     });
   };
-  // The ray walks the bricks first. A brick whose cells are all at the free clamp cannot change
-  // under a miss, so it is passed over; each run of other bricks is walked cell by cell. Where
+  // The ray walks the bricks first. A settled brick (each cell at the free clamp or already
+  // updated in this frame, as close to the sensor, where the rays of a frame converge) cannot
+  // change under a miss, so it is passed over; each run of other bricks is walked cell by cell. Where
   // a brick boundary cannot be located (a ray grazing an edge) the run is extended, which only
   // adds cells that a miss leaves unchanged or that the ray crosses anyway.
   const double brick_size = resolution * RingWindow::kBrickSide;
@@ -185,14 +192,14 @@ void OccupancyMap::collectRayCells(const Ray& ray, std::vector<std::uint32_t>& s
   Vec3 run_start = ray.origin;
   Vec3i previous = Vec3i::Zero();
   traverseSegment(ray.origin, ray.end, brick_size, [&](const Vec3i& brick) {
-    const bool saturated = saturated_cells_[window_.brickSlotOf(brick)] == kCellsPerBrick;
-    stats.bricks_passed_over += saturated ? 1 : 0;
+    const bool settled = brickSettled(window_.brickSlotOf(brick));
+    stats.bricks_passed_over += settled ? 1 : 0;
     double t_in, t_out;
-    if (!saturated && !in_run) {
+    if (!settled && !in_run) {
       in_run = true;
       enterAndLeave(brick, t_in, t_out);
       run_start = first_brick || t_in > t_out ? ray.origin : ray.origin + t_in * d;
-    } else if (saturated && in_run) {
+    } else if (settled && in_run) {
       in_run = false;
       enterAndLeave(previous, t_in, t_out);
       collectCells(run_start, t_in > t_out ? ray.end : ray.origin + t_out * d);
@@ -209,12 +216,14 @@ void OccupancyMap::castFreeRays(std::span<const Ray> rays, FrameStats& stats) {
   // Software pipelining: the cells of ray i + 1 are found (and their memory requested) before
   // ray i is applied, so the cache misses of far cells overlap instead of queueing one by one.
   if (rays.empty()) return;
+  const LogOdds saturation = model_.clampMin();
   collectRayCells(rays[0], ray_cells_[0], stats);
   for (std::size_t i = 0; i < rays.size(); ++i) {
     if (i + 1 < rays.size()) collectRayCells(rays[i + 1], ray_cells_[(i + 1) & 1], stats);
+    // A cell at the free clamp is left as it is: a miss would not change it.
     for (const std::uint32_t slot : ray_cells_[i & 1]) {
       Cell& cell = cells_[slot];
-      if (cell.stamp != frame_stamp_) update(cell, slot, false, stats);
+      if (cell.stamp != frame_stamp_ && cell.log_odds != saturation) update(cell, slot, false, stats);
     }
   }
 }

@@ -29,49 +29,44 @@ inline Vec3 cellCenterOf(const Vec3i& idx, double resolution) {
 /// number of cells visited. Both ends must be finite.
 template <typename Visitor>
 int traverseSegment(const Vec3& a, const Vec3& b, double resolution, Visitor&& visit) {
+  constexpr double kNever = std::numeric_limits<double>::infinity();
   Vec3i cell = cellIndexOf(a, resolution);
   const Vec3i last = cellIndexOf(b, resolution);
   const Vec3 d = b - a;
-  int step[3];
+  // Per axis: the cells still to cross towards b's cell, the direction of the steps, and the
+  // ray parameter of the next boundary. Only axes with cells left to cross are eligible (their
+  // t_max is kNever otherwise), which keeps the walk inside the segment's box despite rounding
+  // and bounds it at |di| + |dj| + |dk| steps.
+  int remaining[3], step[3];
   double t_max[3], t_delta[3];
+  int steps_left = 0;
   for (int axis = 0; axis < 3; ++axis) {
-    if (d[axis] > 0.0) {
-      step[axis] = 1;
+    remaining[axis] = std::abs(last[axis] - cell[axis]);
+    step[axis] = last[axis] > cell[axis] ? 1 : -1;
+    steps_left += remaining[axis];
+    if (remaining[axis] == 0) {
+      // (d == 0 along an axis always lands here: both ends are in the same slab.)
+      t_delta[axis] = kNever;
+      t_max[axis] = kNever;
+    } else if (d[axis] > 0.0) {
       t_delta[axis] = resolution / d[axis];
       t_max[axis] = ((cell[axis] + 1) * resolution - a[axis]) / d[axis];
-    } else if (d[axis] < 0.0) {
-      step[axis] = -1;
+    } else {
       t_delta[axis] = -resolution / d[axis];
       t_max[axis] = (cell[axis] * resolution - a[axis]) / d[axis];
-    } else {
-      step[axis] = 0;
-      t_delta[axis] = std::numeric_limits<double>::infinity();
-      t_max[axis] = std::numeric_limits<double>::infinity();
     }
   }
-  const int budget = std::abs(last.x() - cell.x()) + std::abs(last.y() - cell.y()) + std::abs(last.z() - cell.z()) + 1;
-  int visited = 0;
-  while (visited < budget) {
+  int visited = 1;
+  if (!visit(static_cast<const Vec3i&>(cell))) return visited;
+  for (; steps_left > 0; --steps_left) {
+    // Step along the axis whose next boundary comes first (the lowest axis on a tie); when no
+    // eligible boundary is finite (overflowed parameters), along the last eligible axis.
+    int axis = t_max[0] <= t_max[1] && t_max[0] <= t_max[2] ? 0 : (t_max[1] <= t_max[2] ? 1 : 2);
+    if (t_max[axis] == kNever) axis = remaining[2] > 0 ? 2 : (remaining[1] > 0 ? 1 : 0);
+    cell[axis] += step[axis];
+    t_max[axis] = --remaining[axis] > 0 ? t_max[axis] + t_delta[axis] : kNever;
     ++visited;
     if (!visit(static_cast<const Vec3i&>(cell))) break;
-    if (cell == last) break;
-    // Step along the axis whose next boundary comes first; only axes that still have cells to
-    // cross are eligible, which keeps the walk inside the segment's box despite rounding.
-    int axis = -1;
-    double best = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 3; ++k) {
-      if (cell[k] != last[k] && t_max[k] < best) {
-        best = t_max[k];
-        axis = k;
-      }
-    }
-    if (axis < 0) {
-      for (int k = 0; k < 3; ++k) {
-        if (cell[k] != last[k]) axis = k;
-      }
-    }
-    cell[axis] += step[axis] != 0 ? step[axis] : (last[axis] > cell[axis] ? 1 : -1);
-    t_max[axis] += t_delta[axis];
   }
   return visited;
 }

@@ -51,9 +51,10 @@ struct FrameStats {
 
   // Map changes.
   std::size_t cells_traversed = 0;     ///< cell visits of the rays' exact traversals
-  std::size_t bricks_passed_over = 0;  ///< 4x4x4 bricks a ray crossed with every cell at the free clamp
-  std::size_t cells_updated = 0;       ///< cells that received one hit or one miss (not those of
-                                       ///< bricks passed over, which a miss would leave unchanged)
+  std::size_t bricks_passed_over = 0;  ///< 4x4x4 bricks a ray crossed with every cell at the free
+                                       ///< clamp or already updated in the frame
+  std::size_t cells_updated = 0;       ///< cells that received one hit or one miss (not those at
+                                       ///< the free clamp, which a miss would leave unchanged)
   std::size_t cells_hit = 0;
   std::size_t state_changes = 0;  ///< cells whose Occupied / Unknown / Free state changed
   int slabs_slid = 0;

@@ -58,7 +58,8 @@ class OccupancyMap final : public MapQuery {
   const RingWindow& window() const { return window_; }
   const InflationCounters& inflationCounters() const { return inflation_; }
   /// Memory of the map per cell of the window (all layers): log-odds, frame stamp and N_f in one
-  /// 4-byte cell, the 16-bit inflation counters, and one byte per 64-cell brick (rounded up).
+  /// 4-byte cell, the 16-bit inflation counters (the two bytes per 64-cell brick,
+  /// 1/32 byte per cell, are left out).
   std::size_t bytesPerCell() const { return sizeof(Cell) + inflation_.bytesPerCell(); }
 
   /// Fuses one registered frame; `pattern` recovers the beams of its invalid returns.
@@ -123,6 +124,10 @@ class OccupancyMap final : public MapQuery {
   bool occupiedAlong(Vec3 a, Vec3 b) const;
   /// The first update of a cell in this frame (the caller checks the stamp).
   void update(Cell& cell, std::uint32_t slot, bool hit, FrameStats& stats);
+  /// True when no cell of the slot brick can change under a miss in this frame.
+  bool brickSettled(std::uint32_t brick_slot) const {
+    return saturated_cells_[brick_slot] + updated_unsaturated_cells_[brick_slot] == kCellsPerBrick;
+  }
   /// One miss for every cell of the (clipped) rays that this frame has not updated yet.
   void castFreeRays(std::span<const Ray> rays, FrameStats& stats);
   void collectRayCells(const Ray& ray, std::vector<std::uint32_t>& slots, FrameStats& stats) const;
@@ -143,10 +148,12 @@ class OccupancyMap final : public MapQuery {
   std::vector<CellOffsets> frontier_beyond_slab_;  // per (axis, side), for sliding
   int slide_threshold_cells_;
   std::vector<Cell> cells_;
-  // Per slot brick, how many of its cells are at the free clamp (where a miss changes nothing):
-  // rays pass over the bricks where all are.
+  // Per slot brick, how many of its cells are at the free clamp (where a miss changes nothing),
+  // and how many others this frame has already updated (where a miss is ignored): rays pass
+  // over the bricks where the two add up to every cell, since no cell of them can change.
   static constexpr int kCellsPerBrick = RingWindow::kBrickSide * RingWindow::kBrickSide * RingWindow::kBrickSide;
   std::vector<std::uint8_t> saturated_cells_;
+  std::vector<std::uint8_t> updated_unsaturated_cells_;  // cleared at the start of each frame
   // Per axis and slot layer, how many known cells the window's layer holds: sliding skips the
   // layers that hold none.
   std::vector<std::int32_t> known_in_layer_[3];
