@@ -42,7 +42,7 @@ registration:
   max_plane_distance: 0.1               # the plane must fit all 5 points this well, (0, 10]
   max_residual_per_sqrt_range: 0.1111111111 # gate, m per sqrt(m) of range, > 0
   measurement_variance: 0.001           # m^2 per point-to-plane residual, > 0
-  max_iterations: 4                     # [1, 100]
+  max_iterations: 3                     # FAST-LIO2's Mid-360 launch value, [1, 100]
   convergence_threshold: 0.001          # every state change below this ends the iteration, > 0
   min_residuals: 20                     # fewer valid residuals: no update, [6, 1000000]
   estimate_extrinsic: false             # also estimate the LiDAR-IMU extrinsic

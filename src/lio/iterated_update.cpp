@@ -46,19 +46,74 @@ RegistrationConfig RegistrationConfig::fromYaml(const ConfigNode& node) {
   return c;
 }
 
-Eigen::Matrix<double, 1, idx::kMeasuredDim> pointToPlaneJacobian(const NavigationState& state,
-                                                                 const Vec3& p_lidar, const Vec3& normal) {
-  const Vec3 n_imu = state.attitude.conjugate() * normal;
-  const Vec3 p_imu = state.lidar_rotation * p_lidar + state.lidar_position;
-  Eigen::Matrix<double, 1, idx::kMeasuredDim> h;
-  h.segment<3>(idx::kPosition) = normal.transpose();
-  h.segment<3>(idx::kAttitude) = p_imu.cross(n_imu).transpose();
-  h.segment<3>(idx::kLidarRotation) = p_lidar.cross(state.lidar_rotation.conjugate() * n_imu).transpose();
-  h.segment<3>(idx::kLidarPosition) = n_imu.transpose();
+namespace {
+
+// The state's rotations as matrices, taken once per iteration rather than as quaternion
+// products per point.
+struct MeasurementFrame {
+  explicit MeasurementFrame(const NavigationState& state)
+      : attitude(state.attitude.toRotationMatrix()),
+        lidar_rotation(state.lidar_rotation.toRotationMatrix()),
+        lidar_position(state.lidar_position),
+        lidar_to_world(attitude * lidar_rotation),
+        lidar_origin(attitude * state.lidar_position + state.position) {}
+
+  Mat3 attitude;        // IMU to world
+  Mat3 lidar_rotation;  // LiDAR to IMU
+  Vec3 lidar_position;  // LiDAR origin, IMU frame
+  Mat3 lidar_to_world;
+  Vec3 lidar_origin;  // world
+};
+
+// The first Dim entries of d z / d dx (Dim = 6: the IMU pose only; 12: the extrinsic too).
+template <int Dim>
+Eigen::Matrix<double, Dim, 1> planeJacobian(const MeasurementFrame& f, const Vec3& p_lidar, const Vec3& normal) {
+  const Vec3 n_imu = f.attitude.transpose() * normal;
+  const Vec3 p_imu = f.lidar_rotation * p_lidar + f.lidar_position;
+  Eigen::Matrix<double, Dim, 1> h;
+  h.template segment<3>(idx::kPosition) = normal;
+  h.template segment<3>(idx::kAttitude) = p_imu.cross(n_imu);
+  if constexpr (Dim == idx::kMeasuredDim) {
+    h.template segment<3>(idx::kLidarRotation) = p_lidar.cross(f.lidar_rotation.transpose() * n_imu);
+    h.template segment<3>(idx::kLidarPosition) = n_imu;
+  }
   return h;
 }
 
+}  // namespace
+
+Eigen::Matrix<double, 1, idx::kMeasuredDim> pointToPlaneJacobian(const NavigationState& state,
+                                                                 const Vec3& p_lidar, const Vec3& normal) {
+  return planeJacobian<idx::kMeasuredDim>(MeasurementFrame(state), p_lidar, normal).transpose();
+}
+
 IteratedUpdate::IteratedUpdate(const RegistrationConfig& config) : config_(config) {}
+
+// With a fixed extrinsic only the first kPoseDim (IMU pose) dimensions are accumulated: the
+// others are pinned and their rows of H^T H never used, so the rank-one updates shrink from
+// 12 x 12 to 6 x 6.
+template <int Dim>
+int IteratedUpdate::accumulate(const NavigationState& state, const std::vector<Vec3>& scan,
+                               Eigen::Matrix<double, idx::kMeasuredDim, idx::kMeasuredDim>& hth,
+                               Eigen::Matrix<double, idx::kMeasuredDim, 1>& htz) const {
+  const MeasurementFrame frame(state);
+  Eigen::Matrix<double, Dim, Dim> hth_sum = Eigen::Matrix<double, Dim, Dim>::Zero();
+  Eigen::Matrix<double, Dim, 1> htz_sum = Eigen::Matrix<double, Dim, 1>::Zero();
+  int residuals = 0;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (!planes_[i]) continue;
+    const Vec3& normal = planes_[i]->normal;
+    const double z = planes_[i]->signedDistance(frame.lidar_to_world * scan[i] + frame.lidar_origin);
+    if (std::fabs(z) > gates_[i]) continue;
+    const Eigen::Matrix<double, Dim, 1> h = planeJacobian<Dim>(frame, scan[i], normal);
+    hth_sum.noalias() += h * h.transpose();
+    htz_sum.noalias() += h * z;
+    ++residuals;
+  }
+  hth.template topLeftCorner<Dim, Dim>() = hth_sum;
+  htz.template head<Dim>() = htz_sum;
+  return residuals;
+}
 
 std::size_t IteratedUpdate::associate(const NavigationState& state, const std::vector<Vec3>& scan,
                                       const kdtree::IncrementalKdTree& map, bool all) {
@@ -108,6 +163,11 @@ UpdateReport IteratedUpdate::update(NavigationState& state, StateCovariance& cov
   pinInactive(prior_information, config_.estimate_extrinsic);
   prior_information = prior_information.ldlt().solve(StateCovariance::Identity()).eval();
 
+  // The residual gate depends on the point's range only: computed once, not per iteration.
+  gates_.resize(scan.size());
+  for (std::size_t i = 0; i < scan.size(); ++i)
+    gates_[i] = config_.max_residual_per_sqrt_range * std::sqrt(scan[i].norm());
+
   const double inv_r = 1.0 / config_.measurement_variance;
   bool search = true;
   int times_converged = 0;
@@ -119,19 +179,10 @@ UpdateReport IteratedUpdate::update(NavigationState& state, StateCovariance& cov
       ++report.associations;
     }
     // Residuals and their Jacobians at the current iterate.
-    const Pose lidar = state.lidarPose();
     hth.setZero();
     MeasuredVector htz = MeasuredVector::Zero();
-    int residuals = 0;
-    for (std::size_t i = 0; i < scan.size(); ++i) {
-      if (!planes_[i]) continue;
-      const double z = planes_[i]->signedDistance(lidar.apply(scan[i]));
-      if (std::fabs(z) > config_.max_residual_per_sqrt_range * std::sqrt(scan[i].norm())) continue;
-      const auto h = pointToPlaneJacobian(state, scan[i], planes_[i]->normal);
-      hth.noalias() += h.transpose() * h;
-      htz.noalias() += h.transpose() * z;
-      ++residuals;
-    }
+    const int residuals = config_.estimate_extrinsic ? accumulate<idx::kMeasuredDim>(state, scan, hth, htz)
+                                                     : accumulate<kPoseDim>(state, scan, hth, htz);
     report.iterations = iteration + 1;
     report.residuals = residuals;
     if (residuals < config_.min_residuals) {

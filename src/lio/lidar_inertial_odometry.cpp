@@ -277,8 +277,9 @@ void LidarInertialOdometry::processFrame(const msgs::LidarFrame& frame, TimeNs e
   undistortToScanEnd(scan_trajectory_, lidar_in_imu, split_.valid, undistorted_);
 
   registration_input_.clear();
+  const double blind_squared = config_.scan.blind_distance * config_.scan.blind_distance;
   for (const Vec3& p : undistorted_) {
-    if (p.norm() >= config_.scan.blind_distance) registration_input_.push_back(p);
+    if (p.squaredNorm() >= blind_squared) registration_input_.push_back(p);
   }
   downsampler_.downsample(registration_input_, config_.scan.voxel, registration_points_);
   stats_.registered_points = registration_points_.size();

@@ -39,7 +39,7 @@ struct RegistrationConfig {
   double max_plane_distance = 0.1;                 ///< m
   double max_residual_per_sqrt_range = 1.0 / 9.0;  ///< m / sqrt(m); FAST-LIO2's s > 0.9 test
   double measurement_variance = 0.001;             ///< m^2 per residual (FAST-LIO2's LASER_POINT_COV)
-  int max_iterations = 4;
+  int max_iterations = 3;  ///< FAST-LIO2's Mid-360 launch value (its code's default is 4)
   double convergence_threshold = 1e-3;  ///< on every component of dx (m, rad, ...)
   int min_residuals = 20;               ///< fewer valid residuals: no update
   bool estimate_extrinsic = false;      ///< also estimate the LiDAR-IMU extrinsic
@@ -84,8 +84,19 @@ class IteratedUpdate {
   std::size_t associate(const NavigationState& state, const std::vector<Vec3>& scan,
                         const kdtree::IncrementalKdTree& map, bool all);
 
+  /// Dimensions of the IMU pose (position, attitude) at the head of the error state.
+  static constexpr int kPoseDim = 6;
+
+  /// Sums H^T H and H^T z over the gated residuals at `state` into the top-left Dim block of
+  /// `hth` and head of `htz` (the rest is left as it is); returns how many residuals were used.
+  template <int Dim>
+  int accumulate(const NavigationState& state, const std::vector<Vec3>& scan,
+                 Eigen::Matrix<double, idx::kMeasuredDim, idx::kMeasuredDim>& hth,
+                 Eigen::Matrix<double, idx::kMeasuredDim, 1>& htz) const;
+
   RegistrationConfig config_;
   std::vector<std::optional<Plane>> planes_;
+  std::vector<double> gates_;          // largest |residual| accepted for each point
   std::vector<Vec3> searched_at_;      // world position of each point at its last search
   std::vector<double> search_margin_;  // how far it may move before its neighbours may change
   ScanNeighbours neighbours_;
