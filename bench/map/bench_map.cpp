@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "machine_load.hpp"
 #include "map_benchmark.hpp"
 #include "simulated_flight.hpp"
 #include "slopenav/common/config.hpp"
@@ -61,6 +62,7 @@ void runBenchMap(const BenchMapOptions& o) {
     spdlog::info("bench map: synthetic flight of {} s at {} m/s", flight.duration, flight.speed);
     result = runMapBenchmark(makeSyntheticFlight(flight, pattern), config, pattern, options);
   }
+  result["load_average_after"] = loadAverage();
   std::cout << (o.json ? result.dump() : result.dump(2)) << std::endl;
 }
 

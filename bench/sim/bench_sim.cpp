@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "machine_load.hpp"
+
 #include "slopenav/common/stopwatch.hpp"
 #include "slopenav/sim/unassisted_flight.hpp"
 #include "slopenav/world/world_generator.hpp"
@@ -168,6 +170,7 @@ void runBenchSim(const BenchSimOptions& o) {
   result["coverage_0_5s"] = patternCoverage(pattern, 0.5);
   result["coverage_1s"] = patternCoverage(pattern, 1.0);
   result["realtime_factor"] = realtimeFactor(o);
+  result["load_average_after"] = loadAverage();
   std::cout << (o.json ? result.dump() : result.dump(2)) << std::endl;
 }
 
