@@ -23,6 +23,14 @@ world:
     - {position: [6, 9], size_m: [1.2, 1.0, 1.0]}
     - {position: [-7, -8], size_m: [2.0, 1.0, 1.5], yaw_deg: 30}
     - {position: [-10, 6], size_m: [1.0, 1.0, 2.0]}
+    # Around the hover point, off the person's path, faces along every axis: over flat ground
+    # with the structures only on one side the LIO's view is degenerate (nothing fixes the other
+    # horizontal axis) and the drone would spend the test braking on that instead of avoiding.
+    - {position: [4, -5], size_m: [1.5, 1.0, 2.5], yaw_deg: 20}
+    - {position: [-4, 5], size_m: [1.0, 2.0, 2.5], yaw_deg: -25}
+    - {position: [-12, -3], size_m: [1.0, 3.0, 3.0], yaw_deg: 10}
+    - {position: [10, 5], size_m: [2.0, 1.0, 3.0], yaw_deg: 40}
+    - {position: [9, -6], size_m: [1.0, 1.0, 3.0]}
   trees:
     density_per_100m2: 0.5
     min_xy: [-25, 8]
