@@ -1,9 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <functional>
+#include <sstream>
 
+#include "sim_fixture.hpp"
 #include "slopenav/nav/navigation_stack.hpp"
 #include "slopenav/sim/simulator.hpp"
 
@@ -12,17 +13,13 @@ using control::FallbackCause;
 
 namespace {
 
-const std::filesystem::path kConfig = SLOPENAV_CONFIG_DIR;
-
 // A hovering start in a yard with the pilot's sticks centred, unless a segment says otherwise.
 // Boxes stand on every side, turned differently, so that the LiDAR sees faces along every axis:
 // over flat ground with only one face in view, LiDAR odometry has nothing to fix the other
 // horizontal axis (a degenerate view, where no LIO can hold a position).
 sim::Scenario boxYard(const std::string& segments = "", bool only_one_box = false) {
-  // One file per test: ctest runs tests in parallel processes.
-  const auto file = std::filesystem::temp_directory_path() /
-                    (std::string("nav_test_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml");
-  std::ofstream(file) << R"(
+  std::ostringstream yaml;
+  yaml << R"(
 description: "test: a yard of boxes"
 seed: 3
 duration_s: 30
@@ -38,7 +35,9 @@ world:
 )") << R"(pilot:
   waypoints: [{p: [0, 0, 1.5], hold_s: 100}]
 )" << segments;
-  return sim::Scenario::load(file);
+  // One file per test: ctest runs tests in parallel processes.
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  return sim::fixture::scenarioFromText("nav_test_" + name, yaml.str());
 }
 
 // What happened in a closed-loop run, and the faults to inject into the drone's inputs.
@@ -58,8 +57,8 @@ struct ClosedLoopRun {
   msgs::OdometrySource odometry_source = msgs::OdometrySource::Lio;
 
   void fly(const sim::Scenario& scenario, double seconds, double settle) {
-    const sim::SimulatorConfig sim_config = sim::SimulatorConfig::load(kConfig);
-    nav::NavConfig config = nav::NavConfig::load(kConfig);
+    const sim::SimulatorConfig sim_config = sim::SimulatorConfig::load(sim::fixture::configDir());
+    nav::NavConfig config = nav::NavConfig::load(sim::fixture::configDir());
     config.settings.ground_truth_odometry = ground_truth;
     nav::NavigationStack stack(config);
     sim::Simulator sim(scenario, sim_config, 11);
@@ -99,7 +98,7 @@ struct ClosedLoopRun {
   }
 };
 
-control::ControllerConfig controllerConfig() { return nav::NavConfig::load(kConfig).controller; }
+control::ControllerConfig controllerConfig() { return nav::NavConfig::load(sim::fixture::configDir()).controller; }
 
 }  // namespace
 
