@@ -10,7 +10,9 @@ mkdir -p "$work"
 check() {  # check <name> <comma-separated fields> -- <command...>
   local name=$1 fields=$2
   shift 3
-  "$@" >"$work/$name.json" 2>"$work/$name.log" || { cat "$work/$name.log"; echo "$name: exit $?"; exit 1; }
+  local rc=0
+  "$@" >"$work/$name.json" 2>"$work/$name.log" || rc=$?
+  if ((rc)); then cat "$work/$name.log"; echo "$name: exit $rc"; exit 1; fi
   node -e '
     const [file, fields] = process.argv.slice(1);
     const j = JSON.parse(require("fs").readFileSync(file, "utf8"));
