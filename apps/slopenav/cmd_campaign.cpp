@@ -1,5 +1,6 @@
 // `slopenav campaign`: many randomized assisted flights and their safety statistics.
 
+#include <fstream>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -19,17 +20,36 @@ void addCampaignCommand(CLI::App& app, const GlobalOptions& options) {
     int jobs = 1;
     bool json = false;
     std::filesystem::path out;
+    std::vector<std::filesystem::path> merge;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("campaign", "randomized assisted flights: collisions per km, clearances, fallbacks");
-  cmd->add_option("--scenarios", o->scenarios, "scenarios to randomize")->delimiter(',')->capture_default_str();
-  cmd->add_option("--seeds", o->seeds, "randomized variants per scenario")->check(CLI::Range(1, 100000))->capture_default_str();
-  cmd->add_option("--shard", o->shard, "i/n: run every n-th flight starting at i (0-based)")->capture_default_str();
-  cmd->add_option("--duration", o->duration_s, "simulated seconds per flight (0: the scenario's)")->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "flights run in parallel")->check(CLI::Range(1, 256))->capture_default_str();
-  cmd->add_option("--out", o->out, "folder for each flight's summary.json");
+  auto* scenarios = cmd->add_option("--scenarios", o->scenarios, "scenarios to randomize")->delimiter(',')->capture_default_str();
+  auto* seeds = cmd->add_option("--seeds", o->seeds, "randomized variants per scenario")->check(CLI::Range(1, 100000))->capture_default_str();
+  auto* shard = cmd->add_option("--shard", o->shard, "i/n: run every n-th flight starting at i (0-based)")->capture_default_str();
+  auto* duration = cmd->add_option("--duration", o->duration_s, "simulated seconds per flight (0: the scenario's)")->capture_default_str();
+  auto* jobs = cmd->add_option("--jobs", o->jobs, "flights run in parallel")->check(CLI::Range(1, 256))->capture_default_str();
+  auto* out = cmd->add_option("--out", o->out, "folder for each flight's summary.json");
+  cmd->add_option("--merge", o->merge,
+                  "instead of flying: combine the JSON results of every shard of one campaign into one")
+      ->check(CLI::ExistingFile)
+      ->excludes(scenarios, seeds, shard, duration, jobs, out);
   cmd->add_flag("--json", o->json, "one-line JSON (the default is indented JSON)");
   cmd->callback([o, &options] {
+    if (!o->merge.empty()) {
+      std::vector<nlohmann::json> shards;
+      for (const auto& file : o->merge) {
+        std::ifstream in(file);
+        try {
+          shards.push_back(nlohmann::json::parse(in));
+        } catch (const nlohmann::json::exception& e) {
+          throw std::runtime_error(fmt::format("campaign merge: {}: not JSON ({})", file.string(), e.what()));
+        }
+      }
+      const nlohmann::json merged = eval::mergeCampaignShards(shards);
+      std::cout << (o->json ? merged.dump() : merged.dump(2)) << std::endl;
+      return;
+    }
     eval::CampaignSettings s;
     s.config_dir = options.config_dir;
     s.scenarios = o->scenarios;

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <fstream>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include <fmt/format.h>
@@ -77,17 +78,31 @@ nlohmann::json runCampaign(const CampaignSettings& settings) {
   for (int j = 0; j < std::max(1, settings.jobs); ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
 
+  return summarizeCampaign(campaignHeader(settings), rows);
+}
+
+nlohmann::json campaignHeader(const CampaignSettings& settings) {
+  return {{"scenarios", settings.scenarios},
+          {"seeds", settings.seeds},
+          {"duration_s", settings.duration_s},
+          {"shard", fmt::format("{}/{}", settings.shard_index, settings.shard_count)}};
+}
+
+nlohmann::json summarizeCampaign(nlohmann::json header, const std::vector<nlohmann::json>& rows) {
   double metres = 0.0;
   int collisions = 0;
   std::vector<double> clearances;
   nlohmann::json fallbacks = nlohmann::json::object(), collision_kinds = nlohmann::json::object();
   for (const auto& row : rows) {
-    const auto& s = row["summary"];
-    metres += s["trajectory_length_m"].get<double>();
-    collisions += s["collisions"]["count"].get<int>();
-    for (const auto& e : s["collisions"]["events"]) collision_kinds[e["kind"].get<std::string>()] = collision_kinds.value(e["kind"].get<std::string>(), 0) + 1;
-    if (!s["min_clearance_m"].is_null()) clearances.push_back(s["min_clearance_m"].get<double>());
-    for (const auto& [cause, n] : s["fallbacks"].items()) fallbacks[cause] = fallbacks.value(cause, 0) + n.get<int>();
+    const auto& s = row.at("summary");
+    metres += s.at("trajectory_length_m").get<double>();
+    collisions += s.at("collisions").at("count").get<int>();
+    for (const auto& e : s.at("collisions").at("events")) {
+      const std::string kind = e.at("kind").get<std::string>();
+      collision_kinds[kind] = collision_kinds.value(kind, 0) + 1;
+    }
+    if (!s.at("min_clearance_m").is_null()) clearances.push_back(s.at("min_clearance_m").get<double>());
+    for (const auto& [cause, n] : s.at("fallbacks").items()) fallbacks[cause] = fallbacks.value(cause, 0) + n.get<int>();
   }
   const double km = metres / 1000.0;
   nlohmann::json clearance = {{"flights", clearances.size()}};
@@ -97,17 +112,67 @@ nlohmann::json runCampaign(const CampaignSettings& settings) {
     clearance["median"] = median(clearances);
     clearance["p95"] = quantile(clearances, 0.95);
   }
-  return {{"scenarios", settings.scenarios},
-          {"seeds", settings.seeds},
-          {"shard", fmt::format("{}/{}", settings.shard_index, settings.shard_count)},
-          {"flights", rows.size()},
-          {"distance_km", km},
-          {"collisions", collisions},
-          {"collisions_by_kind", collision_kinds},
-          {"collision_rate_per_km", km > 0 ? collisions / km : 0.0},
-          {"min_clearance_per_flight_m", clearance},
-          {"fallbacks", fallbacks},
-          {"flight_results", rows}};
+  header["flights"] = rows.size();
+  header["distance_km"] = km;
+  header["collisions"] = collisions;
+  header["collisions_by_kind"] = collision_kinds;
+  header["collision_rate_per_km"] = km > 0 ? collisions / km : 0.0;
+  header["min_clearance_per_flight_m"] = clearance;
+  header["fallbacks"] = fallbacks;
+  header["flight_results"] = rows;
+  return header;
+}
+
+nlohmann::json mergeCampaignShards(const std::vector<nlohmann::json>& shards) {
+  if (shards.empty()) throw std::invalid_argument("campaign merge: no shard results given");
+  // The fields that make shards parts of one campaign (a file written before a field existed
+  // lacks it, and then every shard must lack it).
+  auto identity = [](const nlohmann::json& shard) {
+    nlohmann::json id;
+    for (const char* key : {"scenarios", "seeds", "duration_s"}) id[key] = shard.contains(key) ? shard[key] : nullptr;
+    return id;
+  };
+  const nlohmann::json id = identity(shards.front());
+  int count = 0;
+  std::vector<int> seen;
+  std::vector<nlohmann::json> rows;
+  for (std::size_t k = 0; k < shards.size(); ++k) {
+    const nlohmann::json& shard = shards[k];
+    if (!shard.is_object() || !shard.contains("shard") || !shard.contains("flight_results")) {
+      throw std::invalid_argument(fmt::format("campaign merge: result {} is not the JSON of a campaign shard", k + 1));
+    }
+    if (identity(shard) != id) {
+      throw std::invalid_argument(fmt::format("campaign merge: result {} is from another campaign ({} vs {})", k + 1,
+                                              identity(shard).dump(), id.dump()));
+    }
+    int i = 0, n = 0;
+    const std::string label = shard["shard"].get<std::string>();
+    if (std::sscanf(label.c_str(), "%d/%d", &i, &n) != 2 || n < 1 || i < 0 || i >= n || (count != 0 && n != count)) {
+      throw std::invalid_argument(fmt::format("campaign merge: result {} has shard '{}', not one of the others' i/{}",
+                                              k + 1, label, count));
+    }
+    count = n;
+    if (seen.empty()) seen.assign(static_cast<std::size_t>(n), 0);
+    if (seen[static_cast<std::size_t>(i)]++) throw std::invalid_argument(fmt::format("campaign merge: shard {} given twice", label));
+    for (const auto& row : shard["flight_results"]) rows.push_back(row);
+  }
+  std::string missing;
+  for (int i = 0; i < count; ++i) {
+    if (!seen[static_cast<std::size_t>(i)]) missing += fmt::format("{}{}/{}", missing.empty() ? "" : ", ", i, count);
+  }
+  if (!missing.empty()) throw std::invalid_argument("campaign merge: missing shards " + missing);
+  // In the order of the unsharded campaign: variant by variant, scenarios in their given order.
+  const auto& scenarios = id["scenarios"];
+  auto order = [&](const nlohmann::json& row) {
+    const auto it = std::find(scenarios.begin(), scenarios.end(), row.at("scenario"));
+    return std::pair(row.at("variant").get<int>(), std::distance(scenarios.begin(), it));
+  };
+  std::stable_sort(rows.begin(), rows.end(), [&](const auto& a, const auto& b) { return order(a) < order(b); });
+  nlohmann::json header = id;
+  if (header["duration_s"].is_null()) header.erase("duration_s");
+  header["shard"] = "0/1";
+  header["merged_shards"] = count;
+  return summarizeCampaign(std::move(header), rows);
 }
 
 }  // namespace slopenav::eval

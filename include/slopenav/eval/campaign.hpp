@@ -30,6 +30,21 @@ struct CampaignFlight {
 
 std::vector<CampaignFlight> campaignFlights(const CampaignSettings& settings);
 
+/// Flies the settings' shard of the campaign; the JSON of summarizeCampaign.
 nlohmann::json runCampaign(const CampaignSettings& settings);
+
+/// What identifies a campaign (scenarios, seeds, duration) and the shard.
+nlohmann::json campaignHeader(const CampaignSettings& settings);
+
+/// The header plus the statistics of the flights' rows ({scenario, variant, summary}): flights,
+/// distance, collisions (total, by kind, per km), the per-flight minimum clearance distribution,
+/// the fallbacks by cause, and the rows themselves.
+nlohmann::json summarizeCampaign(nlohmann::json header, const std::vector<nlohmann::json>& rows);
+
+/// One campaign from the results of all its shards (each the JSON runCampaign printed), in the
+/// order of the unsharded campaign. Throws std::invalid_argument, naming the result, when one is
+/// not a shard's JSON, is from another campaign (scenarios, seeds, duration), repeats a shard, or
+/// when a shard is missing.
+nlohmann::json mergeCampaignShards(const std::vector<nlohmann::json>& shards);
 
 }  // namespace slopenav::eval
