@@ -129,6 +129,7 @@ nlohmann::json summaryOf(const FlightRecord& record, const SummaryContext& conte
       fallbacks[name] = f.episodes[c];
       fallback_time[name] = static_cast<double>(f.ticks[c]) * tick_s;
     }
+    j["planning_failures"] = f.planning_failures;
     const auto& t = context.stack->timings();
     j["compute_ms"] = {{"lio_imu", timingJson(t.lio_imu_ms)}, {"lio_scan", timingJson(t.lio_scan_ms)},
                        {"map", timingJson(t.map_ms)},         {"frontend", timingJson(t.frontend_ms)},

@@ -123,6 +123,10 @@ void NavigationStack::runFrontend(TimeNs now) {
       cause = FallbackCause::InvalidJoystick;
     } else if (!pending_plan_.ok()) {
       cause = FallbackCause::CorridorFailure;
+      const std::string stage = !pending_plan_.path.usable()
+                                    ? std::string("path: ") + planning::toString(pending_plan_.path.status)
+                                    : std::string("corridor: ") + planning::toString(pending_plan_.corridor.status);
+      ++fallbacks_.planning_failures[stage];
     }
   }
   const double elapsed = watch.elapsedMs();

@@ -46,6 +46,7 @@ struct ClosedLoopRun {
   std::function<bool(TimeNs)> drop_imu = [](TimeNs) { return false; };
   std::function<void(msgs::JoystickCommand&, TimeNs)> edit_joystick = [](msgs::JoystickCommand&, TimeNs) {};
   bool ground_truth = false;
+  std::function<void(nav::NavConfig&)> edit_config = [](nav::NavConfig&) {};
 
   double max_speed_after = 0.0;   // after `settle`
   double max_rate = 0.0;
@@ -60,6 +61,7 @@ struct ClosedLoopRun {
     const sim::SimulatorConfig sim_config = sim::SimulatorConfig::load(sim::fixture::configDir());
     nav::NavConfig config = nav::NavConfig::load(sim::fixture::configDir());
     config.settings.ground_truth_odometry = ground_truth;
+    edit_config(config);
     nav::NavigationStack stack(config);
     sim::Simulator sim(scenario, sim_config, 11);
     start = sim.truthState().position;
@@ -91,6 +93,11 @@ struct ClosedLoopRun {
     if (stack.odometry()) odometry_source = stack.odometry()->source;
   }
   std::uint64_t episodes(FallbackCause c) const { return fallbacks.episodes[static_cast<std::size_t>(c)]; }
+  std::uint64_t planningFailures() const {
+    std::uint64_t n = 0;
+    for (const auto& [stage, count] : fallbacks.planning_failures) n += count;
+    return n;
+  }
   void expectBoundedCommands(const control::ControllerConfig& config) const {
     EXPECT_GE(min_throttle, config.flatness.throttle_min - 1e-9);
     EXPECT_LE(max_throttle, config.flatness.throttle_max + 1e-9);
@@ -149,6 +156,21 @@ TEST(NavigationStack, PushedTowardABoxStopsBeforeIt) {
   EXPECT_EQ(run.contacts, 0u);
   EXPECT_LT(run.end.x(), 5.5 - 0.3);  // the box's face is at x = 5.5
   EXPECT_GT(run.end.x(), 2.0);        // and it did fly toward it
+  // Every failed plan is a corridor_failure fallback, and each one names its stage.
+  EXPECT_EQ(run.planningFailures() > 0, run.episodes(FallbackCause::CorridorFailure) > 0);
+}
+
+TEST(NavigationStack, WithoutUnknownInflationThePlanStartsInUnseenCellsAndTheDroneHolds) {
+  // The Mid-360 sees nothing below -7 degrees: the cells under the sensor, the drone's own among
+  // them, stay Unknown. With Unknown cells not inflated the reference path may start and run in
+  // them; the corridor refuses a seed that is not Known Free, and the drone brakes and holds.
+  ClosedLoopRun run;
+  run.edit_config = [](nav::NavConfig& c) { c.map.inflation.unknown_inflation = false; };
+  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 6, forward: 0.6, left: 0, up: 0, yaw: 0}\n"), 8.0, 0.0);
+  EXPECT_EQ(run.contacts, 0u);
+  EXPECT_GE(run.episodes(FallbackCause::CorridorFailure), 1u);
+  EXPECT_GE(run.fallbacks.planning_failures["corridor: seed_not_free"], 1u);
+  EXPECT_LT((run.end - run.start).norm(), 0.5);
 }
 
 TEST(NavigationStack, GroundTruthSwitchIsStamped) {

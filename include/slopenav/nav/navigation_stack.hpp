@@ -20,8 +20,10 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -62,6 +64,9 @@ struct FallbackStats {
   std::array<std::uint64_t, control::kFallbackCauseCount> episodes{};
   std::array<std::uint64_t, control::kFallbackCauseCount> ticks{};
   std::uint64_t mpc_ticks = 0;
+  /// Frontend runs whose plan failed (the corridor_failure fallback), by the stage that failed
+  /// and its status, e.g. "corridor: seed_too_close_to_obstacle", "path: start_escape_failed".
+  std::map<std::string, std::uint64_t> planning_failures;
 };
 
 class NavigationStack {
