@@ -1,10 +1,13 @@
 #include "slopenav/kdtree/incremental_kdtree.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace slopenav::kdtree {
 
@@ -79,6 +82,32 @@ bool lexicographicallyLess(const Vec3f& a, const Vec3f& b) {
   if (a.x() != b.x()) return a.x() < b.x();
   if (a.y() != b.y()) return a.y() < b.y();
   return a.z() < b.z();
+}
+
+// Sorts `count` node indices of a pool of `pool_size` nodes ascending. A rebuild sorts every slot
+// of its subtree; for the large ones (tens of thousands) a stable two-pass radix sort on 11-bit
+// digits, through `buffer`, is several times cheaper than a comparison sort. Pools of more than
+// 2^22 nodes, and short ranges, use std::sort.
+void sortSlots(std::int32_t* slots, std::size_t count, std::size_t pool_size, std::vector<std::int32_t>& buffer) {
+  constexpr int kDigitBits = 11;
+  constexpr std::size_t kDigits = std::size_t{1} << kDigitBits;
+  constexpr std::size_t kRadixMinCount = 512;
+  if (count < kRadixMinCount || pool_size > (std::size_t{1} << (2 * kDigitBits))) {
+    std::sort(slots, slots + count);
+    return;
+  }
+  if (buffer.size() < count) buffer.resize(count);
+  std::int32_t* from = slots;
+  std::int32_t* to = buffer.data();
+  for (int shift = 0; shift < 2 * kDigitBits; shift += kDigitBits) {
+    std::array<std::uint32_t, kDigits> start{};
+    for (std::size_t i = 0; i < count; ++i) ++start[(static_cast<std::uint32_t>(from[i]) >> shift) & (kDigits - 1)];
+    std::uint32_t sum = 0;
+    for (std::uint32_t& s : start) sum += std::exchange(s, sum);
+    for (std::size_t i = 0; i < count; ++i) to[start[(static_cast<std::uint32_t>(from[i]) >> shift) & (kDigits - 1)]++] = from[i];
+    std::swap(from, to);
+  }
+  // Two passes: the sorted slots are back in `slots`.
 }
 
 void requireNonNegative(float value, const char* what) {
@@ -258,7 +287,7 @@ IncrementalKdTree::Outcome IncrementalKdTree::replaceByRebuild(NodeIndex n) {
     free_nodes_.clear();
     std::iota(slots, slots + kept, NodeIndex{0});
   } else {
-    std::sort(slots, slots + old_size);
+    sortSlots(slots, old_size, nodes_.size(), slot_sort_buffer_);
     free_nodes_.insert(free_nodes_.end(), slots + kept, slots + old_size);
   }
   next_slot_ = 0;
@@ -287,17 +316,63 @@ namespace {
 
 // Puts the median of [first, first + count) along `axis` at first + count / 2, the smaller ones
 // before it and the larger ones after it (count >= 2). The axis is a constant of each instance.
+//
+// A quickselect whose partition has no data-dependent branch: every element is swapped with the
+// boundary and the boundary advances by the comparison's result (a branch on it would be
+// mispredicted half the time on a kd-tree's points). The pivot is the median of the first, middle
+// and last elements (of three such medians on long ranges). Equal keys all go right, so many
+// equal keys make little progress per pass: past a budget of passes the rest is left to
+// std::nth_element (introselect, O(n) worst case). Three elements or fewer are sorted directly.
 template <int axis, typename BuildPoint>
 void selectMedianOn(BuildPoint* first, std::uint32_t count) {
   const auto less = [](const BuildPoint& a, const BuildPoint& b) { return a.c[axis] < b.c[axis]; };
-  if (count == 2) {
-    if (less(first[1], first[0])) std::swap(first[0], first[1]);
-  } else if (count == 3) {
-    if (less(first[1], first[0])) std::swap(first[0], first[1]);
-    if (less(first[2], first[1])) std::swap(first[1], first[2]);
-    if (less(first[1], first[0])) std::swap(first[0], first[1]);
-  } else {
-    std::nth_element(first, first + count / 2, first + count, less);
+  BuildPoint* lo = first;
+  BuildPoint* hi = first + count;
+  BuildPoint* const nth = first + count / 2;
+  constexpr std::ptrdiff_t kNintherRange = 128;
+  int passes_left = 2 * static_cast<int>(std::bit_width(count)) + 4;
+  while (hi - lo > 3) {
+    if (passes_left-- == 0) {
+      std::nth_element(lo, nth, hi, less);
+      return;
+    }
+    BuildPoint* const mid = lo + (hi - lo) / 2;
+    BuildPoint* const last = hi - 1;
+    // Puts the median of a, b, c at c.
+    const auto median_to = [&less](BuildPoint* a, BuildPoint* b, BuildPoint* c) {
+      if (less(*b, *a)) std::swap(*a, *b);
+      if (less(*c, *a)) std::swap(*c, *a);
+      if (less(*b, *c)) std::swap(*b, *c);
+    };
+    if (hi - lo > kNintherRange) {
+      // A long range: the median of three medians of three, a pivot nearer the true median, so
+      // fewer passes over the range.
+      const std::ptrdiff_t eighth = (hi - lo) / 8;
+      median_to(lo + 1, lo + 2, lo);
+      median_to(mid - eighth, mid + eighth, mid);
+      median_to(last - 2, last - 1, last);
+    }
+    median_to(lo, mid, last);  // the pivot is now last
+    const float pivot = last->c[axis];
+    BuildPoint* boundary = lo;  // [lo, boundary) < pivot <= [boundary, p)
+    for (BuildPoint* p = lo; p < last; ++p) {
+      const BuildPoint moved = *p;
+      *p = *boundary;
+      *boundary = moved;
+      boundary += moved.c[axis] < pivot ? 1 : 0;
+    }
+    std::swap(*boundary, *last);
+    if (boundary == nth) return;
+    if (boundary < nth) {
+      lo = boundary + 1;
+    } else {
+      hi = boundary;
+    }
+  }
+  if (hi - lo >= 2 && less(lo[1], lo[0])) std::swap(lo[0], lo[1]);
+  if (hi - lo == 3) {
+    if (less(lo[2], lo[1])) std::swap(lo[1], lo[2]);
+    if (less(lo[1], lo[0])) std::swap(lo[0], lo[1]);
   }
 }
 
@@ -721,6 +796,10 @@ void IncrementalKdTree::searchFrom(NodeIndex start, const CellBound& start_bound
     }
     const Node& node = nodes_[n];
     if (!node.has_valid) break;
+    if (node.isLeaf()) {
+      if (!node.point_deleted) search.offer(node.point);
+      break;
+    }
     const Children c = children(node, kInfinity);
     if (c.near == kNoNode && c.far == kNoNode) {
       if (!node.point_deleted) search.offer(node.point);
@@ -753,6 +832,10 @@ void IncrementalKdTree::searchFrom(NodeIndex start, const CellBound& start_bound
     const Node& node = nodes_[n];
     if (node.has_valid) {
       if (!node.point_deleted) search.offer(node.point);
+      if (node.isLeaf()) {
+        if (next_pending()) continue;
+        return;
+      }
       const Children c = children(node, search.bound);
       if (c.near != kNoNode) {
         if (c.far != kNoNode) {

@@ -76,6 +76,30 @@ TEST(IncrementalKdTreeBalance, BuildGivesAMinimalHeight) {
   EXPECT_EQ(tree.nodeCount(), 1023u);
 }
 
+// Long runs of equal coordinates are the hard case of a median selection (a quickselect makes
+// little progress on them); the tree must still split at the exact median and stay exact.
+TEST(IncrementalKdTreeBalance, BuildSplitsAtTheMedianDespiteEqualCoordinates) {
+  Rng rng(8);
+  std::vector<Vec3f> points;
+  for (int i = 0; i < 4095; ++i) {
+    // Three x values, a coarse y grid, z mostly equal: every axis has long runs of equal keys.
+    const auto x = static_cast<float>(i % 3);
+    const auto y = std::floor(testing::uniformPoint(rng, 0.0, 4.0).y());
+    const float z = i % 10 == 0 ? testing::uniformPoint(rng, 0.0, 1.0).z() : 0.5f;
+    points.emplace_back(x, y, z);
+  }
+  for (const auto& cloud : {points, std::vector<Vec3f>(2047, Vec3f(1.0f, 2.0f, 3.0f))}) {
+    IncrementalKdTree tree;
+    tree.build(cloud);
+    BruteForceCloud reference;
+    reference.build(cloud);
+    // 2^h - 1 nodes split at the median of each range: a perfect tree, whatever the keys.
+    EXPECT_EQ(tree.height(), static_cast<int>(std::log2(static_cast<double>(cloud.size() + 1))));
+    EXPECT_NO_THROW(tree.validate());
+    EXPECT_TRUE(nearestMatchesBruteForce(tree, reference, rng, 200, 4.0f));
+  }
+}
+
 TEST(IncrementalKdTreeDeletion, DeletionsAreLazyUntilARebuild) {
   KdTreeConfig config;
   config.delete_alpha = 1.0;  // never rebuild for deletions

@@ -137,6 +137,7 @@ class IncrementalKdTree {
     bool point_deleted = false;  // this node's point is deleted
     bool tree_deleted = false;   // the whole subtree is deleted; children not yet told (pushDown)
     bool has_valid = true;       // the subtree holds a valid point
+    bool isLeaf() const { return left == kNoNode && right == kNoNode; }
   };
   // What only modifications read, kept apart so that searches do not carry it through the cache.
   struct Counts {
@@ -215,10 +216,12 @@ class IncrementalKdTree {
   Cell bounds_ = {Vec3f::Constant(std::numeric_limits<float>::infinity()),
                   Vec3f::Constant(-std::numeric_limits<float>::infinity())};  // holds every point
   // Buffers of the modifications, kept to avoid reallocating: an insertion's path, a rebuild's
-  // points and the slots its new nodes take, the points of a downsampling voxel.
+  // points, the slots its new nodes take and the radix sort's buffer for them, the points of a
+  // downsampling voxel.
   std::vector<NodeIndex> path_;
   std::vector<BuildPoint> scratch_points_;
   std::vector<NodeIndex> scratch_slots_;
+  std::vector<NodeIndex> slot_sort_buffer_;
   std::size_t next_slot_ = 0;
   std::vector<Vec3f> voxel_points_;
   // The subtrees a deletion rebuilds (found first, then rebuilt), with their parents to relink.
