@@ -1,6 +1,9 @@
 // `slopenav fly`: the main job — an assisted inspection flight of a scenario with the whole
 // navigation stack in the loop, and its report.
 
+#include <map>
+#include <optional>
+
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -20,7 +23,16 @@ struct FlyOptions {
   double avoidance_distance_m = 0.0;
   bool ground_truth_odometry = false;
   bool inject_latency = false;
+  std::string assistant = "slopenav";
 };
+
+// The assistants a flight can be flown with: ours, or an emulated camera drone's mode.
+std::map<std::string, std::optional<eval::BaselineMode>> assistants() {
+  return {{"slopenav", std::nullopt},
+          {"brake", eval::BaselineMode::Brake},
+          {"normal_bypass", eval::BaselineMode::NormalBypass},
+          {"nifty_bypass", eval::BaselineMode::NiftyBypass}};
+}
 
 void runFly(const FlyOptions& o, const GlobalOptions& g) {
   const sim::Scenario scenario = sim::Scenario::load(sim::resolveScenario(o.scenario, g.config_dir));
@@ -34,14 +46,18 @@ void runFly(const FlyOptions& o, const GlobalOptions& g) {
   if (o.avoidance_distance_m > 0.0) options.avoidance_distance = o.avoidance_distance_m;
 
   const double total_s = o.duration_s > 0.0 ? o.duration_s : scenario.duration_s;
-  spdlog::info("flying '{}' (seed {}, {} s{}) -> {}", scenario.name, options.seed, total_s,
-               options.ground_truth_odometry ? ", GROUND-TRUTH ODOMETRY" : "", o.out.string());
+  const std::optional<eval::BaselineMode> baseline = assistants().at(o.assistant);
+  spdlog::info("flying '{}' with {} (seed {}, {} s{}) -> {}", scenario.name, o.assistant, options.seed, total_s,
+               options.ground_truth_odometry && !baseline ? ", GROUND-TRUTH ODOMETRY" : "", o.out.string());
   Progress progress(total_s);
+  const auto on_progress = [&](const sim::Simulator& sim) {
+    progress.update(toSeconds(sim.now()), fmt::format("{} collisions, battery {:.0f} %", sim.contacts().size(),
+                                                      100.0 * sim.battery().stateOfCharge()));
+  };
   const eval::FlightResult result =
-      eval::flyScenario(scenario, sim_config, nav_config, options, o.out, [&](const sim::Simulator& sim) {
-        progress.update(toSeconds(sim.now()), fmt::format("{} collisions, battery {:.0f} %", sim.contacts().size(),
-                                                          100.0 * sim.battery().stateOfCharge()));
-      });
+      baseline ? eval::flyBaseline(scenario, sim_config, eval::BaselineParams::forMode(*baseline), options, o.out,
+                                   on_progress)
+               : eval::flyScenario(scenario, sim_config, nav_config, options, o.out, on_progress);
   progress.finish();
   const auto& s = result.summary;
   spdlog::info("{} collisions, d_min {:.2f} m, {:.1f} m flown in {:.0f} s, LIO ATE {} m; report: {}",
@@ -65,6 +81,12 @@ void addFlyCommand(CLI::App& app, const GlobalOptions& options) {
   cmd->add_flag("--ground-truth-odometry", o->ground_truth_odometry,
                 "fly with the simulator's true odometry instead of the LIO (fault isolation)");
   cmd->add_flag("--inject-latency", o->inject_latency, "delay each module's output by its measured compute time");
+  std::vector<std::string> names;
+  for (const auto& [name, mode] : assistants()) names.push_back(name);
+  cmd->add_option("--assistant", o->assistant,
+                  "who keeps the drone safe: slopenav (the whole stack), or an emulated camera drone's mode")
+      ->check(CLI::IsMember(names))
+      ->capture_default_str();
   cmd->callback([o, &options] { runFly(*o, options); });
 }
 

@@ -118,7 +118,7 @@ void MpcController::beginCommand(TimeNs now) {
 
 const Command& MpcController::track(const msgs::Odometry& odom, const msgs::ReferencePath& path,
                                     const msgs::Corridor& corridor, TimeNs now) {
-  if (!validOdometry(odom)) return levelHover(odom, FallbackCause::InvalidOdometry, now);
+  if (!validOdometry(odom)) return levelHover(&odom.orientation, FallbackCause::InvalidOdometry, now);
   if (isStale(odom.stamp, now, config_.fallback.odometry_timeout)) {
     return brake(odom, lastValidCorridor(), FallbackCause::StaleOdometry, now);
   }
@@ -158,10 +158,7 @@ const Command& MpcController::brake(const msgs::Odometry& odom, const msgs::Corr
 
 const Command& MpcController::brakeFrom(const msgs::Odometry& odom, const msgs::Corridor* corridor,
                                         FallbackCause cause, TimeNs now, bool try_corridor, bool after_failed_solve) {
-  // Before the estimator is ready there is no estimate by design: that stays the cause.
-  if (!validOdometry(odom)) {
-    return levelHover(odom, cause == FallbackCause::LioNotReady ? cause : FallbackCause::InvalidOdometry, now);
-  }
+  if (!validOdometry(odom)) return levelHover(&odom.orientation, FallbackCause::InvalidOdometry, now);
   // After a failed tracking solve of this tick the command already counts that solve.
   if (!after_failed_solve) beginCommand(now);
   command_.cause = cause;
@@ -419,7 +416,11 @@ const Command& MpcController::jerkLimitedBrake(const KinematicState& x0, const m
   return command_;
 }
 
-const Command& MpcController::levelHover(const msgs::Odometry& odom, FallbackCause cause, TimeNs now) {
+const Command& MpcController::hoverWithoutEstimate(FallbackCause cause, TimeNs now) {
+  return levelHover(nullptr, cause, now);
+}
+
+const Command& MpcController::levelHover(const Quat* attitude, FallbackCause cause, TimeNs now) {
   beginCommand(now);
   endBrakeEpisode();
   command_.mode = CommandMode::LevelHover;
@@ -427,9 +428,8 @@ const Command& MpcController::levelHover(const msgs::Odometry& odom, FallbackCau
   command_.output.throttle = config_.flatness.hover_throttle;
   // Without a trustworthy state only the attitude can be acted on: turn the body z axis back to
   // vertical (rates in the body frame), or hold still when even the attitude is unusable.
-  const Quat& q = odom.orientation;
-  if (q.coeffs().allFinite() && q.norm() > 0.5) {
-    const Quat unit = q.normalized();
+  if (attitude && attitude->coeffs().allFinite() && attitude->norm() > 0.5) {
+    const Quat unit = attitude->normalized();
     const Vec3 z_body = unit * Vec3::UnitZ();
     Vec3 rate = config_.fallback.level_gain * (unit.conjugate() * z_body.cross(Vec3::UnitZ()));
     rate.z() = 0.0;

@@ -1,6 +1,5 @@
 #include "slopenav/nav/navigation_stack.hpp"
 
-#include <cmath>
 
 #include <spdlog/spdlog.h>
 
@@ -144,11 +143,7 @@ const control::Command& NavigationStack::runBackend(TimeNs now) {
   // Failures detected now (e.g. the joystick just went silent) win over an older plan.
   FallbackCause cause = inputFailure(now);
   if (cause == FallbackCause::None) cause = plan_cause_;
-  if (!odometry_) {
-    msgs::Odometry unknown;
-    unknown.position = Vec3::Constant(std::nan(""));
-    return controller_->brake(unknown, nullptr, cause, now);
-  }
+  if (!odometry_) return controller_->hoverWithoutEstimate(cause, now);
   if (cause != FallbackCause::None) return controller_->brake(*odometry_, controller_->lastValidCorridor(), cause, now);
   return controller_->track(*odometry_, plan_.path.path, plan_.corridor.corridor, now);
 }

@@ -319,16 +319,20 @@ TEST(Fallbacks, InvalidOdometryLevelsTheAttitude) {
   EXPECT_TRUE(testing::commandIsBounded(blind, config.flatness));
 }
 
-TEST(Fallbacks, BeforeTheEstimatorIsReadyTheCauseStaysNotReady) {
+TEST(Fallbacks, WithoutAnEstimateItHoversAndKeepsTheCause) {
   const ControllerConfig config;
   MpcController mpc(config);
-  msgs::Odometry none;
-  none.position = Vec3::Constant(kNaN);
-  const Command& cmd = mpc.brake(none, nullptr, FallbackCause::LioNotReady, 0);
+  const Command& cmd = mpc.hoverWithoutEstimate(FallbackCause::LioNotReady, 0);
   EXPECT_EQ(cmd.cause, FallbackCause::LioNotReady);
   EXPECT_EQ(cmd.mode, CommandMode::LevelHover);
-  const Command& other = mpc.brake(none, nullptr, FallbackCause::StaleMap, 0);
+  EXPECT_EQ(cmd.output.body_rate, Vec3::Zero());
+  EXPECT_DOUBLE_EQ(cmd.output.throttle, config.flatness.hover_throttle);
+  // A braking request with an unusable estimate is an invalid-odometry hover, whatever its cause.
+  msgs::Odometry broken;
+  broken.position = Vec3::Constant(kNaN);
+  const Command& other = mpc.brake(broken, nullptr, FallbackCause::StaleMap, 0);
   EXPECT_EQ(other.cause, FallbackCause::InvalidOdometry);
+  EXPECT_EQ(other.mode, CommandMode::LevelHover);
 }
 
 TEST(Fallbacks, CauseNamesAreDistinct) {

@@ -1,12 +1,13 @@
 #pragma once
 // The backend of the planner: the MPC (eq. 11-12) with its QP solver, the flatness map (eq. 13-14)
-// and the fallbacks, behind two calls made at 100 Hz by the navigation stack:
+// and the fallbacks, behind the calls made at 100 Hz by the navigation stack:
 //   track(): follow the frontend's reference path inside its corridor;
 //   brake(): stop and hold — inside the last valid corridor when there is one, else by the
 //            jerk-limited feedback brake (BrakeLaw) — after a failure the caller detected
 //            (corridor failure, stale map, bad joystick input, ...). A run of brake ticks is one
 //            episode with one hold point: where the braking stops, so that a long brake-and-hold
-//            does not drift.
+//            does not drift;
+//   hoverWithoutEstimate(): hover throttle, zero rates, while there is no estimate at all.
 // track() falls back to brake() by itself on stale or invalid odometry, path or corridor, and on
 // a QP that cannot be solved. Every command says which mode produced it and why; none is ever
 // computed without the acceleration and jerk limits, and none ignores a valid corridor.
@@ -116,6 +117,9 @@ class MpcController {
   /// Brakes to a hover: inside `corridor` (usually lastValidCorridor(); may be null) if the QP can
   /// be solved there, else with the jerk-limited brake law. `cause` is recorded in the command.
   const Command& brake(const msgs::Odometry& odom, const msgs::Corridor* corridor, FallbackCause cause, TimeNs now);
+  /// There is no state estimate at all (the estimator is still initialising): hover throttle and
+  /// zero body rates, the autopilot's rate loop holding the attitude. `cause` is recorded.
+  const Command& hoverWithoutEstimate(FallbackCause cause, TimeNs now);
 
   /// The last corridor a tracking solve succeeded in, or null.
   const msgs::Corridor* lastValidCorridor() const { return has_last_valid_ ? &last_valid_corridor_ : nullptr; }
@@ -139,7 +143,8 @@ class MpcController {
     has_hold_point_ = false;
     hold_point_fixed_ = false;
   }
-  const Command& levelHover(const msgs::Odometry& odom, FallbackCause cause, TimeNs now);
+  /// Hover throttle, levelling `attitude` when it is usable (null: none known, zero rates).
+  const Command& levelHover(const Quat* attitude, FallbackCause cause, TimeNs now);
   void commandFromSolution(const KinematicState& x0, const msgs::Odometry& odom, double yaw_reference, TimeNs now);
   void sendFlatOutputs(const KinematicState& present, const Vec3& jerk, double vertical_acceleration_ahead,
                        double yaw_reference, const msgs::Odometry& odom, TimeNs now);
