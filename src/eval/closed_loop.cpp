@@ -49,12 +49,12 @@ FlightRecord flyClosedLoop(sim::Simulator& sim, Assistant& assistant, const RunS
     if (outputs.joystick) joystick = *outputs.joystick;
     assistant.onOutputs(outputs, sim);
     if (imu_time) {
-      record.truth_trajectory.push_back({truth_before.stamp, {truth_before.position, truth_before.orientation}});
+      const StampedPose truth{truth_before.stamp, {truth_before.position, truth_before.orientation}};
+      record.truth_trajectory.push_back(truth);
       const auto odometry = assistant.odometry();
       if (odometry && odometry->stamp == truth_before.stamp) {
         record.estimated_trajectory.push_back({odometry->stamp, {odometry->position, odometry->orientation}});
-      } else {
-        record.truth_trajectory.pop_back();  // keep the two trajectories paired
+        record.truth_at_estimates.push_back(truth);
       }
     }
 

@@ -95,7 +95,7 @@ nlohmann::json summaryOf(const FlightRecord& record, const SummaryContext& conte
                           {"kind", world::toString(c.kind)},
                           {"position", {c.drone_position.x(), c.drone_position.y(), c.drone_position.z()}}});
   }
-  const TrajectoryError error = trajectoryError(record.truth_trajectory, record.estimated_trajectory);
+  const TrajectoryError error = trajectoryError(record.truth_at_estimates, record.estimated_trajectory);
   const StickFollowing following = stickFollowing(record.series, context.avoidance_distance_m + 1.0);
   nlohmann::json j = {
       {"scenario", context.scenario},

@@ -43,3 +43,26 @@ TEST(Flight, ShortNarrowFlightWritesEveryOutputAndASummaryThatAddsUp) {
   EXPECT_EQ(html.str().find("/*SLOPENAV_DATA*/"), std::string::npos);
   EXPECT_NE(html.str().find("\"scenario\":\"narrow\""), std::string::npos);
 }
+
+TEST(Flight, TheTruthTrajectoryCoversTheWholeFlightForEveryAssistant) {
+  // Ours has no estimate before the LIO is initialised, a camera-drone baseline none at all: the
+  // truth is the whole flight at the IMU rate either way, the estimate only where there is one.
+  const sim::Scenario scenario = sim::Scenario::load(kConfig / "scenarios" / "dynamic.yaml");
+  const sim::SimulatorConfig sim_config = sim::SimulatorConfig::load(kConfig);
+  eval::FlightOptions options;
+  options.duration = fromSeconds(3.0);
+  const std::size_t imu_samples = static_cast<std::size_t>(3.0 * sim_config.vehicle.imu.rate_hz);
+  const eval::FlightResult ours = eval::flyScenario(scenario, sim_config, nav::NavConfig::load(kConfig), options, {});
+  EXPECT_NEAR(static_cast<double>(ours.record.truth_trajectory.size()), static_cast<double>(imu_samples), 1.0);
+  EXPECT_GT(ours.record.estimated_trajectory.size(), 0u);
+  EXPECT_LT(ours.record.estimated_trajectory.size(), ours.record.truth_trajectory.size());
+  ASSERT_EQ(ours.record.truth_at_estimates.size(), ours.record.estimated_trajectory.size());
+  for (std::size_t i = 0; i < ours.record.truth_at_estimates.size(); ++i) {
+    ASSERT_EQ(ours.record.truth_at_estimates[i].stamp, ours.record.estimated_trajectory[i].stamp);
+  }
+  const eval::FlightResult brake = eval::flyBaseline(
+      scenario, sim_config, eval::BaselineParams::forMode(eval::BaselineMode::Brake), options, {});
+  EXPECT_NEAR(static_cast<double>(brake.record.truth_trajectory.size()), static_cast<double>(imu_samples), 1.0);
+  EXPECT_TRUE(brake.record.estimated_trajectory.empty());
+  EXPECT_TRUE(brake.summary["ate_rmse_m"].is_null());
+}

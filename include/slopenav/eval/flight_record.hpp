@@ -29,8 +29,9 @@ struct SeriesSample {
 struct FlightRecord {
   std::string assistant;
   std::vector<SeriesSample> series;
-  std::vector<StampedPose> truth_trajectory;     ///< body, at the IMU rate
-  std::vector<StampedPose> estimated_trajectory;  ///< the assistant's odometry, same stamps
+  std::vector<StampedPose> truth_trajectory;      ///< body, at the IMU rate, the whole flight
+  std::vector<StampedPose> estimated_trajectory;  ///< the assistant's odometry, when it has one
+  std::vector<StampedPose> truth_at_estimates;    ///< the truth at each estimate's stamp (for the ATE)
   std::vector<sim::Contact> contacts;
   double min_clearance = std::numeric_limits<double>::infinity();  ///< over every contact check
   double min_centre_distance = std::numeric_limits<double>::infinity();
