@@ -25,10 +25,14 @@ joystick:
 path_search:
   # Breadth-first search graph: 6 (faces) or 26 (faces, edges, corners) neighbours.
   connectivity: 26
-  # The maximum search radius (beta of Algorithm 1) around the start or the goal. (0, 5]
-  max_search_radius: 1.5
-  # Cells the search may expand: bounds its cost deterministically. [1, 10000000]
-  node_budget: 30000
+  # The maximum search radius (beta of Algorithm 1) around the start or the goal. It must
+  # reach out of the unknown inflation of the sensor's blind cones (nothing seen above 52 or
+  # below -7 degrees): with r_unk = 0.9 m a drone hovering still has its nearest No Inflation
+  # cell ~2 m away. (0, 5]
+  max_search_radius: 2.5
+  # Cells the search may expand: bounds its cost deterministically (a 2.5 m ball at 0.1 m
+  # holds ~65,400 cells). [1, 10000000]
+  node_budget: 70000
   # Minimum reference speed while the path leaves inflation, so released sticks still get the
   # vehicle out. (0, 5]
   escape_speed: 0.5

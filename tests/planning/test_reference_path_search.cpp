@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -261,4 +262,36 @@ TEST(ReferencePathSearch, RandomMapsAlwaysGiveAWellFormedSafePath) {
   EXPECT_GT(usable, 200);
   EXPECT_GT(escaped, 20);
   EXPECT_GT(relocated, 20);
+}
+
+TEST(ReferencePathSearch, ADroneHoveringStillLeavesTheUnknownInflationOfItsBlindCones) {
+  // A hovering Mid-360 sees only the band of elevations -7..52 degrees: the cones above and below
+  // it stay Unknown. With the field's 0.9 m unknown inflation the nearest No Inflation cell lies
+  // about 2 m out along the middle of the band (0.9 m / sin(29.5 deg), plus a cell), so the
+  // default search radius must reach past it or the drone could never leave its start.
+  const double res = 0.1, r_unk = 0.9, seen_range = 4.0;
+  const Vec3 sensor(0.02, 0.03, 0.04);
+  DenseGridMap map(Vec3i::Constant(-45), Vec3i::Constant(90), res);
+  for (int z = -45; z < 45; ++z)
+    for (int y = -45; y < 45; ++y)
+      for (int x = -45; x < 45; ++x) {
+        const Vec3i idx(x, y, z);
+        const Vec3 d = map.centerOf(idx) - sensor;
+        const double elevation = std::atan2(d.z(), std::hypot(d.x(), d.y()));
+        if (d.norm() < seen_range && elevation > degToRad(-7.0) && elevation < degToRad(52.0)) {
+          map.set(idx, mapping::Occupancy::Free);
+        }
+      }
+  map.updateDerived(r_unk, r_unk);
+  ASSERT_NE(map.inflation(map.indexOf(sensor)), mapping::Inflation::None);
+  const PathSearchResult r = searchOnce(map, sensor, goalAt(sensor + Vec3(1.0, 0.0, 0.0)));
+  EXPECT_TRUE(r.start_escape.found()) << toString(r.start_escape.outcome);
+  EXPECT_TRUE(r.usable());
+  // The found cell is where the geometry says, and a radius short of it finds nothing.
+  const double reached = (map.centerOf(r.start_escape.cells.back()) - sensor).norm();
+  EXPECT_GT(reached, r_unk / std::sin(degToRad(29.5)) - res);
+  PathSearchParams short_radius;
+  short_radius.max_search_radius = 1.5;
+  EXPECT_EQ(searchOnce(map, sensor, goalAt(sensor + Vec3(1.0, 0.0, 0.0)), short_radius).start_escape.outcome,
+            EscapeOutcome::RadiusExhausted);
 }
