@@ -54,11 +54,12 @@ double BaselineAssistant::freeDistance(const sim::Simulator& sim, const Vec3& di
   const Vec3& p = sim.truthState().position;
   for (const Vec3& offset : {Vec3::Zero().eval(), (radius * side).eval(), (-radius * side).eval(), (radius * up).eval(),
                              (-radius * up).eval()}) {
-    // Walk the ray through what the cameras cannot see.
+    // Walk the ray through what the cameras cannot see; foliage they see as a surface.
     Vec3 origin = p + offset;
     double travelled = 0.0;
     while (travelled < free) {
-      const auto hit = sim.scene().intersect(origin, direction, free - travelled, 0, sim.now());
+      const world::RayQuery ray{origin, direction, free - travelled, 0, /*opaque_partial_occluders=*/true};
+      const auto hit = sim.scene().intersect(ray, sim.now());
       if (!hit) break;
       travelled += hit->distance;
       if (params_.perception.sees(hit->kind, hit->thickness_m, travelled)) {
@@ -86,11 +87,8 @@ void BaselineAssistant::decide(const sim::Simulator& sim) {
   const double body = sim.config().vehicle.vehicle.quadrotor.size();
   const double stop = speed * speed / (2.0 * params_.braking_deceleration) + params_.brake_margin_m;
   auto hover = [this] { passed_on_.forward = passed_on_.left = passed_on_.up = 0.0; };
-  if (freeDistance(sim, wanted, body) > stop) {
-    if (params_.mode == BaselineMode::Brake) return;
-    // Bypass modes also keep their clearance around the body on the way.
-    if (freeDistance(sim, wanted, body + params_.clearance_m) > stop) return;
-  }
+  // Every mode keeps its clearance around the body along the commanded direction.
+  if (freeDistance(sim, wanted, body + params_.clearance_m) > stop) return;
   if (params_.mode == BaselineMode::Brake) return hover();
   // Bypass: the closest direction to the commanded one (deviations of 15..75 deg, around the
   // commanded direction) whose corridor with the clearance is free far enough.

@@ -189,8 +189,9 @@ ExperimentResult commercial(const Context& c) {
       "The same pilot scripts in `mavic-bench` (fine nets, a wire rope, thin branches, dense canopy; the pilot pushes "
       "into the net and toward the rope) and in `dynamic` (a person walks toward the drone). The camera drone is "
       "emulated: depth rays against the scene with 15 m range and 0.1 deg pixels, fine nets and structures thinner "
-      "than 3 cm (or than a pixel at their distance) unseen, and the paper's three behaviours (Brake stops, Normal "
-      "Bypass keeps 1 m, Nifty Bypass 0.35 m; none retreats from an approaching obstacle). Collisions are counted over "
+      "than 3 cm (or than a pixel at their distance) unseen, foliage seen as a surface, and the paper's three "
+      "behaviours (Brake stops when anything seen is within 1 m of the body's path, Normal Bypass steers around "
+      "keeping 1 m, Nifty Bypass 0.35 m; none retreats from an approaching obstacle). Collisions are counted over "
       "both scenes; stuck time and progress are in `mavic-bench`.\n\n" +
       table + "\n";
   return out;

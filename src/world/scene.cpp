@@ -211,6 +211,7 @@ struct Scene::Impl {
       if (args->valid[i] != -1) continue;
       const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
       const unsigned lane = RTCRayN_id(args->ray, args->N, i);
+      if (ctx->rays[lane].opaque_partial_occluders) continue;
       const std::uint32_t object = self->partial.object[prim];
       const double u = unitFromHash(hashOf(ctx->rays[lane].id, object, prim));
       if (u >= self->objects[object].return_probability) args->valid[i] = 0;
@@ -341,13 +342,16 @@ Scene& Scene::operator=(Scene&&) noexcept = default;
 
 std::optional<RayHit> Scene::intersect(const Vec3& origin, const Vec3& unit_dir, double max_range,
                                        std::uint64_t ray_id, TimeNs t) const {
-  const RayQuery ray{origin, unit_dir, max_range, ray_id};
+  return intersect(RayQuery{origin, unit_dir, max_range, ray_id}, t);
+}
+
+std::optional<RayHit> Scene::intersect(const RayQuery& ray, TimeNs t) const {
   std::optional<RayHit> hit;
   const Impl& s = *impl_;
   intersect(std::span<const RayQuery>(&ray, 1), std::span<const ActorShape>(), std::span<std::optional<RayHit>>(&hit, 1));
   for (std::size_t i = 0; i < s.actors.size(); ++i) {
-    s.hitActors(origin, unit_dir, s.first_actor_id + static_cast<std::uint32_t>(i), shapeAt(s.actors[i], t),
-                max_range, hit);
+    s.hitActors(ray.origin, ray.direction, s.first_actor_id + static_cast<std::uint32_t>(i), shapeAt(s.actors[i], t),
+                ray.max_range, hit);
   }
   return hit;
 }

@@ -1,6 +1,8 @@
 slopenav_test(test_eval
-  SOURCES test_metrics.cpp test_flight.cpp test_campaign.cpp
+  SOURCES test_metrics.cpp test_flight.cpp test_campaign.cpp test_baseline_assistant.cpp
   DEPS slopenav::eval)
+# The simulator tests' scenario helpers (header-only).
+target_include_directories(test_eval PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim)
 
 # The flight report in a real headless browser (Debian's Chromium through playwright-core):
 # a short assisted flight, then the page must load offline without console errors and draw.

@@ -172,6 +172,14 @@ TEST(Scene, PartialOccluderLetsThroughTheConfiguredShareDeterministically) {
   // Binomial: sd = sqrt(0.24 / 20000) = 0.0035.
   EXPECT_NEAR(static_cast<double>(net) / n, 0.6, 0.015);
   EXPECT_EQ(net + wall, n);
+  // A camera's ray sees the occluder as a surface: every one stops on it, at its distance.
+  for (RayQuery ray : rays) {
+    ray.opaque_partial_occluders = true;
+    const auto hit = scene.intersect(ray, 0);
+    ASSERT_TRUE(hit);
+    ASSERT_EQ(hit->kind, ObjectKind::Net);
+    ASSERT_NEAR(hit->distance * ray.direction.x(), 2.0, 1e-4);
+  }
 }
 
 TEST(Scene, BodyClearanceDetectsContactWithAThinRope) {

@@ -1,12 +1,14 @@
 #pragma once
 // Baseline assistants that emulate the obstacle-avoidance modes of a camera-based commercial
 // drone, as the paper describes the DJI Mavic 3's APAS (Sec. "Benchmark with DJI Mavic 3"):
-//   Brake          stops when an obstacle is detected in the flight direction;
-//   Normal Bypass  steers around obstacles keeping a large clearance, hovers when none fits;
+//   Brake          stops when an obstacle is detected in the flight direction, within a large
+//                  clearance of the body's path;
+//   Normal Bypass  steers around obstacles keeping the same large clearance, hovers when none fits;
 //   Nifty Bypass   the same with a small clearance: more passable, less safe.
 // Their perception is camera-like: depth rays against the true scene with a limited range, and
 // objects below the cameras' resolution are not seen — fine nets, and wires or branches thinner
 // than one pixel's footprint at their distance (or than the stereo matcher's minimum width).
+// Foliage, which a LiDAR beam may pass through, is a textured surface to a camera: seen, solid.
 // They react only to what lies in the commanded direction: nothing makes them retreat from an
 // obstacle that approaches a hovering drone (a walking person), as the paper observed.
 // They fly with a good visual-inertial state estimate (the truth) and the vehicle's manual
@@ -37,7 +39,7 @@ struct BaselineParams {
   BaselineMode mode = BaselineMode::Brake;
   DepthPerception perception;
   double rate_hz = 20.0;        ///< perception + decision rate
-  double clearance_m = 1.0;     ///< kept around the body while bypassing (mode dependent)
+  double clearance_m = 1.0;     ///< kept around the body's path (mode dependent)
   double brake_margin_m = 1.5;  ///< stop this far from a detected obstacle (plus braking distance)
   double braking_deceleration = 3.0;  ///< m/s^2, for the braking distance
   double lookahead_s = 1.5;           ///< a bypass direction must be clear this far ahead (plus margin)

@@ -53,6 +53,9 @@ struct RayQuery {
   Vec3 direction = Vec3::UnitX();  ///< unit
   double max_range = 100.0;
   std::uint64_t id = 0;
+  /// A camera's view rather than a LiDAR beam's: partial occluders (foliage) are surfaces that
+  /// stop the ray, never passed through.
+  bool opaque_partial_occluders = false;
 };
 
 /// What a world object is, by object id.
@@ -77,6 +80,8 @@ class Scene {
   /// >= its return probability.
   std::optional<RayHit> intersect(const Vec3& origin, const Vec3& unit_dir, double max_range,
                                   std::uint64_t ray_id, TimeNs t) const;
+  /// The same for any ray query (e.g. one with opaque partial occluders), actors at time t.
+  std::optional<RayHit> intersect(const RayQuery& ray, TimeNs t) const;
 
   /// The shapes of all actors at time t (to freeze them for a batch of rays).
   void actorShapesAt(TimeNs t, std::vector<ActorShape>& shapes) const;
