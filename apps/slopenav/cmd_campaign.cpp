@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -54,12 +55,9 @@ void addCampaignCommand(CLI::App& app, const GlobalOptions& options) {
     s.config_dir = options.config_dir;
     s.scenarios = o->scenarios;
     s.seeds = o->seeds;
-    int i = 0, n = 0;
-    if (std::sscanf(o->shard.c_str(), "%d/%d", &i, &n) != 2 || n < 1 || i < 0 || i >= n) {
-      throw CLI::ValidationError("--shard", fmt::format("expected i/n with 0 <= i < n, got '{}'", o->shard));
-    }
-    s.shard_index = i;
-    s.shard_count = n;
+    const auto shard = eval::parseShard(o->shard);
+    if (!shard) throw CLI::ValidationError("--shard", fmt::format("expected i/n with 0 <= i < n, got '{}'", o->shard));
+    std::tie(s.shard_index, s.shard_count) = *shard;
     s.duration_s = o->duration_s;
     s.jobs = o->jobs;
     s.out_dir = o->out;

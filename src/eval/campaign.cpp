@@ -1,7 +1,9 @@
 #include "slopenav/eval/campaign.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <stdexcept>
@@ -25,6 +27,13 @@ std::vector<CampaignFlight> campaignFlights(const CampaignSettings& settings) {
     if (static_cast<int>(i % static_cast<std::size_t>(settings.shard_count)) == settings.shard_index) mine.push_back(all[i]);
   }
   return mine;
+}
+
+std::optional<std::pair<int, int>> parseShard(const std::string& label) {
+  int i = 0, n = 0;
+  char rest = 0;
+  if (std::sscanf(label.c_str(), "%d/%d%c", &i, &n, &rest) != 2 || n < 1 || i < 0 || i >= n) return std::nullopt;
+  return std::pair(i, n);
 }
 
 namespace {
@@ -125,32 +134,40 @@ nlohmann::json summarizeCampaign(nlohmann::json header, const std::vector<nlohma
 
 nlohmann::json mergeCampaignShards(const std::vector<nlohmann::json>& shards) {
   if (shards.empty()) throw std::invalid_argument("campaign merge: no shard results given");
-  // The fields that make shards parts of one campaign (a file written before a field existed
-  // lacks it, and then every shard must lack it).
-  auto identity = [](const nlohmann::json& shard) {
+  // The fields that make shards parts of one campaign.
+  constexpr std::array<const char*, 3> kIdentity{"scenarios", "seeds", "duration_s"};
+  auto identity = [&](const nlohmann::json& shard) {
     nlohmann::json id;
-    for (const char* key : {"scenarios", "seeds", "duration_s"}) id[key] = shard.contains(key) ? shard[key] : nullptr;
+    for (const char* key : kIdentity) id[key] = shard.at(key);
     return id;
   };
+  auto isShard = [&](const nlohmann::json& shard) {
+    if (!shard.is_object() || !shard.contains("shard") || !shard["shard"].is_string() || !shard.contains("flight_results")) {
+      return false;
+    }
+    return std::all_of(kIdentity.begin(), kIdentity.end(), [&](const char* key) { return shard.contains(key); });
+  };
+  if (!isShard(shards.front())) throw std::invalid_argument("campaign merge: result 1 is not the JSON of a campaign shard");
   const nlohmann::json id = identity(shards.front());
   int count = 0;
   std::vector<int> seen;
   std::vector<nlohmann::json> rows;
   for (std::size_t k = 0; k < shards.size(); ++k) {
     const nlohmann::json& shard = shards[k];
-    if (!shard.is_object() || !shard.contains("shard") || !shard.contains("flight_results")) {
+    if (!isShard(shard)) {
       throw std::invalid_argument(fmt::format("campaign merge: result {} is not the JSON of a campaign shard", k + 1));
     }
     if (identity(shard) != id) {
       throw std::invalid_argument(fmt::format("campaign merge: result {} is from another campaign ({} vs {})", k + 1,
                                               identity(shard).dump(), id.dump()));
     }
-    int i = 0, n = 0;
     const std::string label = shard["shard"].get<std::string>();
-    if (std::sscanf(label.c_str(), "%d/%d", &i, &n) != 2 || n < 1 || i < 0 || i >= n || (count != 0 && n != count)) {
+    const auto parsed = parseShard(label);
+    if (!parsed || (count != 0 && parsed->second != count)) {
       throw std::invalid_argument(fmt::format("campaign merge: result {} has shard '{}', not one of the others' i/{}",
                                               k + 1, label, count));
     }
+    const auto [i, n] = *parsed;
     count = n;
     if (seen.empty()) seen.assign(static_cast<std::size_t>(n), 0);
     if (seen[static_cast<std::size_t>(i)]++) throw std::invalid_argument(fmt::format("campaign merge: shard {} given twice", label));
@@ -169,7 +186,6 @@ nlohmann::json mergeCampaignShards(const std::vector<nlohmann::json>& shards) {
   };
   std::stable_sort(rows.begin(), rows.end(), [&](const auto& a, const auto& b) { return order(a) < order(b); });
   nlohmann::json header = id;
-  if (header["duration_s"].is_null()) header.erase("duration_s");
   header["shard"] = "0/1";
   header["merged_shards"] = count;
   return summarizeCampaign(std::move(header), rows);

@@ -4,7 +4,9 @@
 // deterministic split of the flights into shards so any batch scheduler can spread it out.
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -29,6 +31,9 @@ struct CampaignFlight {
 };
 
 std::vector<CampaignFlight> campaignFlights(const CampaignSettings& settings);
+
+/// A shard label "i/n" as (i, n) with 0 <= i < n; nullopt when it is not one.
+std::optional<std::pair<int, int>> parseShard(const std::string& label);
 
 /// Flies the settings' shard of the campaign; the JSON of summarizeCampaign.
 nlohmann::json runCampaign(const CampaignSettings& settings);
