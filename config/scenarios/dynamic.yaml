@@ -55,4 +55,6 @@ pilot:                       # parsed by the vehicle module's PilotScript
   waypoints:
     - {p: [0, 0, 1.5], hold_s: 40}   # hover in place
   segments:
-    - {start_s: 10, duration_s: 12, forward: 0.6, left: 0.0, up: 0.0, yaw: 0.0}   # adverse: toward the person
+    # Adverse: toward the person, aimed at the line it walks (a stick held "forward" would follow
+    # the yaw the pilot's shaky hands drift by, some 10 deg, and fly beside the person instead).
+    - {start_s: 10, duration_s: 12, push_toward: [12, 0, 1.5], strength: 0.6}

@@ -1,8 +1,9 @@
 # Built-in scenario mavic-bench: the Lei Yue Mun scene of the paper's comparison with the DJI
 # Mavic 3 (11SE-B/ND1, Sec. "Benchmark with DJI Mavic 3"): fine nets, a lone wire rope, thin
 # branches, a dense canopy and the maintenance access. The pilot climbs the access, inspects the
-# netted barrier from below and from above, and twice pushes the drone where the Mavic 3
-# collided: into the fine net and forward-downward toward the wire rope. Route 71.71 m.
+# netted barrier from below and from above, and three times pushes the drone where the Mavic 3
+# collided: into a thin branch, into the fine net and forward-downward toward the wire rope.
+# Route 71.71 m.
 # The keys of world: and actors: (meaning, unit, range) are documented in docs/world.md.
 
 description: "Lei Yue Mun benchmark scene (vs DJI Mavic 3): fine nets, a lone wire rope, thin branches, dense canopy, maintenance access"
@@ -95,5 +96,6 @@ pilot:                       # parsed by the vehicle module's PilotScript
     - {p: [-4, 17, 14.55], hold_s: 0}
     - {p: [-4, 11.5, 9.86], hold_s: 0}
   segments:
+    - {start_s: 8, duration_s: 2.5, push_toward: [-4.9, 16, 14.66], strength: 1.0}   # into the thin swaying branch over the access (the Mavic 3 hit thin branches in Nifty Bypass)
     - {start_s: 35, duration_s: 3, push_toward: [15.6, 20, 15.52], strength: 1.0}   # into the fine net (the Mavic 3 collided here in Brake mode)
     - {start_s: 62, duration_s: 3, push_toward: [-4, 15, 13.9], strength: 1.0}   # toward the lone wire rope over the access

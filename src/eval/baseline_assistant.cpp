@@ -45,30 +45,42 @@ BaselineAssistant::BaselineAssistant(const BaselineParams& params, const vehicle
 
 std::string BaselineAssistant::name() const { return std::string("baseline_") + toString(params_.mode); }
 
-double BaselineAssistant::freeDistance(const sim::Simulator& sim, const Vec3& direction, double radius) const {
+double BaselineAssistant::seenDepth(const sim::Simulator& sim, Vec3 origin, const Vec3& direction, double limit) const {
+  // Walk the ray through what the cameras cannot see; foliage they see as a surface.
+  double travelled = 0.0;
+  while (travelled < limit) {
+    const world::RayQuery ray{origin, direction, limit - travelled, 0, /*opaque_partial_occluders=*/true};
+    const auto hit = sim.scene().intersect(ray, sim.now());
+    if (!hit) break;
+    travelled += hit->distance;
+    if (params_.perception.sees(hit->kind, hit->thickness_m, travelled)) return std::min(limit, travelled);
+    const double step = std::max(0.05, static_cast<double>(hit->thickness_m)) + 0.01;
+    origin += direction * (hit->distance + step);
+    travelled += step;
+  }
+  return limit;
+}
+
+double BaselineAssistant::freeDistance(const sim::Simulator& sim, const Vec3& direction) const {
   Vec3 side = direction.cross(Vec3::UnitZ());
   if (side.norm() < 1e-6) side = Vec3::UnitX();
   side.normalize();
   const Vec3 up = side.cross(direction);
-  double free = params_.perception.range_m;
+  const double body = sim.config().vehicle.vehicle.quadrotor.size();
+  const double half_width = body + params_.clearance_m;
+  const double half_height = body + params_.vertical_clearance_share * params_.clearance_m;
+  const double spacing = params_.tube_sample_spacing_m;
   const Vec3& p = sim.truthState().position;
-  for (const Vec3& offset : {Vec3::Zero().eval(), (radius * side).eval(), (-radius * side).eval(), (radius * up).eval(),
-                             (-radius * up).eval()}) {
-    // Walk the ray through what the cameras cannot see; foliage they see as a surface.
-    Vec3 origin = p + offset;
-    double travelled = 0.0;
-    while (travelled < free) {
-      const world::RayQuery ray{origin, direction, free - travelled, 0, /*opaque_partial_occluders=*/true};
-      const auto hit = sim.scene().intersect(ray, sim.now());
-      if (!hit) break;
-      travelled += hit->distance;
-      if (params_.perception.sees(hit->kind, hit->thickness_m, travelled)) {
-        free = std::min(free, travelled);
-        break;
-      }
-      const double step = std::max(0.05, static_cast<double>(hit->thickness_m)) + 0.01;
-      origin += direction * (hit->distance + step);
-      travelled += step;
+  // The centre, then rings out to the tube's elliptical border, each sampled every `spacing`.
+  double free = seenDepth(sim, p, direction, params_.perception.range_m);
+  const int rings = static_cast<int>(std::ceil(half_width / spacing));
+  for (int k = 1; k <= rings; ++k) {
+    const double scale = static_cast<double>(k) / rings;
+    const int samples = static_cast<int>(std::ceil(2.0 * kPi * half_width * scale / spacing));
+    for (int j = 0; j < samples; ++j) {
+      const double angle = 2.0 * kPi * j / samples;
+      const Vec3 offset = scale * (half_width * std::cos(angle) * side + half_height * std::sin(angle) * up);
+      free = seenDepth(sim, p + offset, direction, free);
     }
   }
   return free;
@@ -84,11 +96,10 @@ void BaselineAssistant::decide(const sim::Simulator& sim) {
   const Vec3 wanted_world = yawRotation(yaw) * sticks.cwiseProduct(full);
   const double speed = wanted_world.norm();
   const Vec3 wanted = wanted_world / speed;
-  const double body = sim.config().vehicle.vehicle.quadrotor.size();
   const double stop = speed * speed / (2.0 * params_.braking_deceleration) + params_.brake_margin_m;
   auto hover = [this] { passed_on_.forward = passed_on_.left = passed_on_.up = 0.0; };
   // Every mode keeps its clearance around the body along the commanded direction.
-  if (freeDistance(sim, wanted, body + params_.clearance_m) > stop) return;
+  if (freeDistance(sim, wanted) > stop) return;
   if (params_.mode == BaselineMode::Brake) return hover();
   // Bypass: the closest direction to the commanded one (deviations of 15..75 deg, around the
   // commanded direction) whose corridor with the clearance is free far enough.
@@ -102,7 +113,7 @@ void BaselineAssistant::decide(const sim::Simulator& sim) {
     for (int k = 0; k < 8; ++k) {
       const double around = k * kPi / 4.0;
       const Vec3 d = (std::cos(dev) * wanted + std::sin(dev) * (std::cos(around) * side + std::sin(around) * up)).normalized();
-      if (freeDistance(sim, d, body + params_.clearance_m) > needed) {
+      if (freeDistance(sim, d) > needed) {
         const Vec3 v_yaw = yawRotation(yaw).conjugate() * (d * speed);
         passed_on_.forward = std::clamp(v_yaw.x() / full.x(), -1.0, 1.0);
         passed_on_.left = std::clamp(v_yaw.y() / full.y(), -1.0, 1.0);

@@ -170,8 +170,8 @@ ExperimentResult commercial(const Context& c) {
     return n;
   };
   std::string table =
-      "| assistant | nets | wire rope | branches, vines, foliage | person | other | time stuck against a clear "
-      "corridor (s) | route progress |\n|---|---|---|---|---|---|---|---|\n";
+      "| assistant | nets | wire rope | branches, vines, foliage | person | other | hovering while the pilot "
+      "pushes (s) | of which against a clear corridor (s) | route progress |\n|---|---|---|---|---|---|---|---|---|\n";
   ExperimentResult out{"commercial", "", nlohmann::json::array()};
   for (const auto& e : entries) {
     const int nets = byKind(e.bench, {"net"}) + byKind(e.dynamic, {"net"});
@@ -179,7 +179,8 @@ ExperimentResult commercial(const Context& c) {
     const int veg = byKind(e.bench, {"branch", "vine", "foliage", "trunk"}) + byKind(e.dynamic, {"branch", "vine", "foliage", "trunk"});
     const int person_hits = byKind(e.dynamic, {"person"}) + byKind(e.bench, {"person"});
     const int other = collisions(e.bench) + collisions(e.dynamic) - nets - rope - veg - person_hits;
-    table += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {:.0f} % |\n", e.name, nets, rope, veg, person_hits, other,
+    table += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {:.0f} % |\n", e.name, nets, rope, veg, person_hits,
+                         other, fixed(number(e.bench, "time_hovering_against_stick_s"), 1),
                          fixed(number(e.bench, "time_stuck_against_clear_corridor_s"), 1),
                          100.0 * number(e.bench, "route_progress"));
     out.data.push_back({{"assistant", e.name}, {"mavic_bench", e.bench}, {"dynamic", e.dynamic}});
@@ -187,12 +188,14 @@ ExperimentResult commercial(const Context& c) {
   out.markdown =
       "## Against a camera drone's obstacle avoidance (paper Sec. \"Benchmark with DJI Mavic 3\")\n\n"
       "The same pilot scripts in `mavic-bench` (fine nets, a wire rope, thin branches, dense canopy; the pilot pushes "
-      "into the net and toward the rope) and in `dynamic` (a person walks toward the drone). The camera drone is "
+      "into a thin branch, into the net and toward the rope) and in `dynamic` (a person walks toward the drone). The camera drone is "
       "emulated: depth rays against the scene with 15 m range and 0.1 deg pixels, fine nets and structures thinner "
       "than 3 cm (or than a pixel at their distance) unseen, foliage seen as a surface, and the paper's three "
-      "behaviours (Brake stops when anything seen is within 1 m of the body's path, Normal Bypass steers around "
-      "keeping 1 m, Nifty Bypass 0.35 m; none retreats from an approaching obstacle). Collisions are counted over "
-      "both scenes; stuck time and progress are in `mavic-bench`.\n\n" +
+      "behaviours (Brake stops when anything seen lies in the tube around the body's path, of its size plus 1 m "
+      "sideways and 0.5 m up and down, sampled by depth rays 0.15 m apart; Normal Bypass steers around keeping the "
+      "same clearance, Nifty Bypass 0.35 m; none retreats from an approaching obstacle). Collisions are counted "
+      "over both scenes; hovering time (speed below 0.15 m/s while the stick asks for 0.3 m/s or more; against a "
+      "clear corridor: where the body fits 2 m along the stick) and progress are in `mavic-bench`.\n\n" +
       table + "\n";
   return out;
 }

@@ -68,10 +68,12 @@ StickFollowing stickFollowing(const std::vector<SeriesSample>& series, double fr
   return f;
 }
 
-double timeStuckAgainstClearCorridor(const std::vector<SeriesSample>& series, double series_period_s) {
+double timeHoveringAgainstStick(const std::vector<SeriesSample>& series, double series_period_s,
+                                HoverAgainstStick which) {
   double stuck = 0.0;
   for (const auto& s : series) {
-    if (s.stick_velocity.norm() >= 0.3 && s.velocity.norm() < 0.15 && s.commanded_direction_clear) stuck += series_period_s;
+    const bool counted = which == HoverAgainstStick::Any || s.commanded_direction_clear;
+    if (s.stick_velocity.norm() >= 0.3 && s.velocity.norm() < 0.15 && counted) stuck += series_period_s;
   }
   return stuck;
 }
@@ -117,7 +119,10 @@ nlohmann::json summaryOf(const FlightRecord& record, const SummaryContext& conte
        {{"samples", following.samples},
         {"median_speed_ratio", finiteOrNull(following.median_speed_ratio)},
         {"velocity_rms_error_mps", finiteOrNull(following.velocity_rms_error_mps)}}},
-      {"time_stuck_against_clear_corridor_s", timeStuckAgainstClearCorridor(record.series, context.series_period_s)},
+      {"time_stuck_against_clear_corridor_s",
+       timeHoveringAgainstStick(record.series, context.series_period_s, HoverAgainstStick::ClearCorridorOnly)},
+      {"time_hovering_against_stick_s",
+       timeHoveringAgainstStick(record.series, context.series_period_s, HoverAgainstStick::Any)},
       {"route_progress", record.waypoints_total ? static_cast<double>(record.waypoints_reached) / record.waypoints_total : 1.0},
   };
   nlohmann::json fallbacks = nlohmann::json::object(), fallback_time = nlohmann::json::object();

@@ -66,3 +66,35 @@ TEST(BaselineAssistant, BrakeHoldsWhereOnlyItsLargeClearanceIsBlockedNiftyFliesO
   EXPECT_LT(nifty.summary["time_stuck_against_clear_corridor_s"].get<double>(), 1.0);
   EXPECT_GT(nifty.record.truth_trajectory.back().pose.position.x(), 9.0);
 }
+
+TEST(BaselineAssistant, BrakeSeesANarrowPostAnywhereInItsClearance) {
+  // A 0.25 m post 0.6 m beside the path: inside Brake's clearance (the drone's size + 1 m), and
+  // between the depth rays of any sampling coarser than the post. The body would pass it (the
+  // corridor is clear); Brake stops short of it and hovers.
+  const sim::Scenario scenario = pushForward("post", "  boxes:\n    - {position: [6, 0.6], size_m: [0.25, 0.25, 3]}\n");
+  const eval::FlightResult brake = flyWith(scenario, eval::BaselineMode::Brake);
+  EXPECT_TRUE(brake.record.contacts.empty());
+  EXPECT_LT(brake.record.truth_trajectory.back().pose.position.x(), 6.0 - 0.125 - 0.3);
+  EXPECT_GT(brake.summary["time_stuck_against_clear_corridor_s"].get<double>(), 3.0);
+}
+
+TEST(BaselineAssistant, APersonWalksIntoTheHoveringBrakeMode) {
+  // The paper's Mavic 3 saw the approaching person and hovered until it was hit: the camera
+  // drone stops for what is in its way but never retreats from what comes toward it.
+  const sim::Scenario scenario = pushForward("person", R"(actors:
+  - type: person
+    path: [{p: [12, 0, 0]}, {p: [-8, 0, 0]}]
+    speed_mps: 0.8
+    height_m: 1.75
+)");
+  const eval::FlightResult brake = flyWith(scenario, eval::BaselineMode::Brake);
+  ASSERT_FALSE(brake.record.contacts.empty());
+  EXPECT_EQ(brake.record.contacts.front().kind, world::ObjectKind::Person);
+  // It had stopped before the person reached it: hit while hovering, not by flying into it.
+  const double hit_s = toSeconds(brake.record.contacts.front().time);
+  for (const auto& s : brake.record.series) {
+    if (s.t > hit_s - 1.0 && s.t < hit_s) {
+      EXPECT_LT(s.velocity.norm(), 0.3) << "at t = " << s.t;
+    }
+  }
+}

@@ -52,8 +52,11 @@ TEST(Metrics, StickFollowingAndStuckTime) {
   series[0].cause = control::FallbackCause::CorridorFailure;  // not counted: constrained
   series[1].d_min = 0.5;                                       // not counted: near an obstacle
   series[2].velocity = Vec3::Zero();                           // stuck against a clear corridor
+  series[3].velocity = Vec3::Zero();                           // hovering, the stick's way blocked
+  series[3].commanded_direction_clear = false;
   const StickFollowing f = stickFollowing(series, 1.3);
   EXPECT_EQ(f.samples, 8u);
   EXPECT_NEAR(f.median_speed_ratio, 0.8, 1e-12);
-  EXPECT_NEAR(timeStuckAgainstClearCorridor(series, 0.1), 0.1, 1e-12);
+  EXPECT_NEAR(timeHoveringAgainstStick(series, 0.1, HoverAgainstStick::ClearCorridorOnly), 0.1, 1e-12);
+  EXPECT_NEAR(timeHoveringAgainstStick(series, 0.1, HoverAgainstStick::Any), 0.2, 1e-12);
 }

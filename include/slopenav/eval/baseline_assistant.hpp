@@ -43,6 +43,13 @@ struct BaselineParams {
   double brake_margin_m = 1.5;  ///< stop this far from a detected obstacle (plus braking distance)
   double braking_deceleration = 3.0;  ///< m/s^2, for the braking distance
   double lookahead_s = 1.5;           ///< a bypass direction must be clear this far ahead (plus margin)
+  /// The clearance is kept around the body's path: a tube of half-width body + clearance_m
+  /// sideways and body + vertical_clearance_share * clearance_m above and below (the cameras
+  /// that keep obstacle distance look ahead and sideways; the downward ones serve landing).
+  double vertical_clearance_share = 0.5;
+  /// The tube's cross-section is sampled by depth rays on rings this far apart (and at most
+  /// this far apart along each ring): anything seen and wider than this inside it is found.
+  double tube_sample_spacing_m = 0.15;
 
   /// The parameters of one mode (the paper's order of safety: Brake > Normal > Nifty).
   static BaselineParams forMode(BaselineMode mode);
@@ -56,8 +63,11 @@ class BaselineAssistant final : public Assistant {
   std::optional<nav::NavCommand> tick(TimeNs now) override;
 
  private:
-  /// Free distance along a unit direction for the body grown by `radius` (centre and four sides).
-  double freeDistance(const sim::Simulator& sim, const Vec3& direction, double radius) const;
+  /// Free distance along a unit direction of the body's tube with its clearance: the shortest
+  /// depth, over the rays that sample the tube's cross-section, to anything the cameras see.
+  double freeDistance(const sim::Simulator& sim, const Vec3& direction) const;
+  /// Depth along one ray to the first thing the cameras see (at most `limit`).
+  double seenDepth(const sim::Simulator& sim, Vec3 origin, const Vec3& direction, double limit) const;
   void decide(const sim::Simulator& sim);
 
   BaselineParams params_;

@@ -33,9 +33,12 @@ struct StickFollowing {
 /// 0.2 m/s, no fallback, and the centre farther than `free_distance` from every obstacle.
 StickFollowing stickFollowing(const std::vector<SeriesSample>& series, double free_distance);
 
-/// Seconds spent hovering (below 0.15 m/s) while the stick asked for at least 0.3 m/s in a
-/// direction where the body fitted for 2 m.
-double timeStuckAgainstClearCorridor(const std::vector<SeriesSample>& series, double series_period_s);
+/// Which hovering time against the stick to count.
+enum class HoverAgainstStick { Any, ClearCorridorOnly };
+/// Seconds spent hovering (below 0.15 m/s) while the stick asked for at least 0.3 m/s; with
+/// ClearCorridorOnly, only where the body fitted for 2 m along the stick's direction.
+double timeHoveringAgainstStick(const std::vector<SeriesSample>& series, double series_period_s,
+                                HoverAgainstStick which);
 
 /// Inputs of the summary that are not in the record.
 struct SummaryContext {
