@@ -1,6 +1,8 @@
 #include "slopenav/msgs/mid360_pattern.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace slopenav::msgs {
 
@@ -12,7 +14,45 @@ double phaseOf(double rate_hz, TimeNs t) {
   const TimeNs whole = t / kNsPerSecond;
   const TimeNs rest = t % kNsPerSecond;
   const double cycles = rate_hz * static_cast<double>(whole) + rate_hz * static_cast<double>(rest) * 1e-9;
-  return cycles - std::floor(cycles);
+  // cycles - floor(cycles), by truncation (no call into libm): the same value for every sign.
+  const double fraction = cycles - static_cast<double>(static_cast<std::int64_t>(cycles));
+  return fraction < 0.0 ? fraction + 1.0 : fraction;
+}
+
+// sin and cos of 2 pi * turns, to within a few 1e-16, without calling libm (the pattern's
+// direction is computed for every one of the 200,000 firings per second, by the simulator and by
+// every consumer that recovers an invalid return's beam). A table of kTableSize angles over one
+// turn gives the nearest angle a; the rest d, |d| <= pi / kTableSize = 3.1e-3 rad, goes through
+// the angle-addition formulas with Taylor series of sin d and cos d whose first omitted terms
+// (d^7 / 5040 and d^6 / 720) are below 2e-18.
+constexpr int kTableSize = 1024;
+
+struct SinCos {
+  double sin, cos;
+};
+
+struct SinCosTable {
+  std::array<SinCos, kTableSize> entries;
+  SinCosTable() {
+    for (int i = 0; i < kTableSize; ++i) {
+      const double a = 2.0 * kPi * i / kTableSize;
+      entries[static_cast<std::size_t>(i)] = {std::sin(a), std::cos(a)};
+    }
+  }
+};
+
+SinCos sinCosOfTurns(double turns) {
+  static const SinCosTable table;  // a constant, computed once
+  const double scaled = turns * kTableSize;
+  // Round to the nearest entry (half away from zero) by truncation, without a call into libm.
+  const auto nearest = static_cast<std::int64_t>(scaled + (scaled >= 0.0 ? 0.5 : -0.5));
+  const double d = (scaled - static_cast<double>(nearest)) * (2.0 * kPi / kTableSize);
+  const auto index = static_cast<std::size_t>(nearest & (kTableSize - 1));
+  const SinCos& a = table.entries[index];
+  const double d2 = d * d;
+  const double sin_d = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0));
+  const double cos_d = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0);
+  return {a.sin * cos_d + a.cos * sin_d, a.cos * cos_d - a.sin * sin_d};
 }
 
 }  // namespace
@@ -53,10 +93,10 @@ double Mid360Pattern::elevation(TimeNs t, int line) const {
 }
 
 Vec3 Mid360Pattern::direction(TimeNs t, int line) const {
-  const double az = azimuth(t);
-  const double el = elevation(t, line);
-  const double c = std::cos(el);
-  return {c * std::cos(az), c * std::sin(az), std::sin(el)};
+  // The same as {cos el cos az, cos el sin az, sin el} from azimuth() and elevation(), to 1e-15.
+  const SinCos az = sinCosOfTurns(phaseOf(config_.spin_rate_hz, t));
+  const SinCos el = sinCosOfTurns(elevation(t, line) / (2.0 * kPi));
+  return {el.cos * az.cos, el.cos * az.sin, el.sin};
 }
 
 }  // namespace slopenav::msgs

@@ -60,10 +60,6 @@ Simulator::~Simulator() = default;
 
 Pose Simulator::truthLidarPose() const { return quadrotor_.pose().compose(config_.lidar.body_from_lidar); }
 
-Pose Simulator::lidarPoseAt(TimeNs t) const {
-  return poseAt(frame_poses_, t).compose(config_.lidar.body_from_lidar);
-}
-
 void Simulator::step() {
   if (finished_) return;
   const TimeNs t = now();
@@ -94,8 +90,7 @@ void Simulator::step() {
 
 void Simulator::captureLidarFrame() {
   const TimeNs frame_end = frame_begin_ + lidar_->framePeriod();
-  outputs_.lidar = lidar_->capture(frame_begin_, frame_end, [this](TimeNs t) { return lidarPoseAt(t); }, frame_end,
-                               &capture_stats_);
+  outputs_.lidar = lidar_->capture(frame_begin_, frame_end, frame_poses_, frame_end, &capture_stats_);
   frame_begin_ = frame_end;
   // Keep the poses the next frame still needs: the last two bracket its start.
   if (frame_poses_.size() > 2) frame_poses_.erase(frame_poses_.begin(), frame_poses_.end() - 2);

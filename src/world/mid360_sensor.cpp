@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +19,74 @@ constexpr std::uint64_t kReturnStream = 0x5245540000000002ull;  // blind decisio
 
 // Firings cast per Embree batch (sensor-frame directions and rays live on the stack).
 constexpr std::size_t kBatch = 256;
+
+// Below this angle (rad) between two samples' orientations, sin x for x in [0, theta] is its
+// Taylor series to x^7: the first omitted term, x^9 / 9!, is below 6e-18.
+constexpr double kSeriesSinLimit = 0.05;
+
+double sinOfSmall(double x) {
+  const double x2 = x * x;
+  return x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
+}
+
+// The sensor's pose along a body trajectory for non-decreasing query times: poseAt()'s
+// interpolation (linear position, Eigen's slerp of the orientation, clamped at the ends) composed
+// with the extrinsic. The slerp's angle and sign are set up once per sample interval, and its two
+// sines come from a short series when the angle is small (always, between 1 kHz samples), so a
+// beam costs no acos/sin and no search through the samples.
+class SensorPoseAlongTrajectory {
+ public:
+  SensorPoseAlongTrajectory(const std::vector<StampedPose>& trajectory, const Pose& body_from_sensor)
+      : samples_(trajectory), body_from_sensor_(body_from_sensor) {
+    if (samples_.empty()) throw std::invalid_argument("Mid360Sensor::capture: the body trajectory is empty");
+  }
+
+  Pose operator()(TimeNs t) {
+    if (t <= samples_.front().stamp) return samples_.front().pose.compose(body_from_sensor_);
+    if (t >= samples_.back().stamp) return samples_.back().pose.compose(body_from_sensor_);
+    if (!interval_ready_ || t < samples_[before_].stamp || t >= samples_[before_ + 1].stamp) enterIntervalOf(t);
+    const StampedPose& a = samples_[before_];
+    const StampedPose& b = samples_[before_ + 1];
+    const double s = static_cast<double>(t - a.stamp) / static_cast<double>(b.stamp - a.stamp);
+    double scale_a = 1.0 - s, scale_b = s;
+    if (theta_ > 0.0) {
+      const double x_a = (1.0 - s) * theta_, x_b = s * theta_;
+      scale_a = (theta_ < kSeriesSinLimit ? sinOfSmall(x_a) : std::sin(x_a)) * inv_sin_theta_;
+      scale_b = (theta_ < kSeriesSinLimit ? sinOfSmall(x_b) : std::sin(x_b)) * inv_sin_theta_;
+    }
+    const Quat q(scale_a * a.pose.orientation.coeffs() + sign_b_ * scale_b * b.pose.orientation.coeffs());
+    const Pose body{a.pose.position + s * (b.pose.position - a.pose.position), q};
+    return body.compose(body_from_sensor_);
+  }
+
+ private:
+  // The interval [before_, before_ + 1] with stamps around t (as poseAt's upper_bound picks it),
+  // and the slerp's constants there, as Eigen's QuaternionBase::slerp computes them.
+  void enterIntervalOf(TimeNs t) {
+    const auto after = std::upper_bound(samples_.begin(), samples_.end(), t,
+                                        [](TimeNs time, const StampedPose& sample) { return time < sample.stamp; });
+    before_ = static_cast<std::size_t>(after - samples_.begin()) - 1;
+    const Quat& qa = samples_[before_].pose.orientation;
+    const Quat& qb = samples_[before_ + 1].pose.orientation;
+    const double d = qa.dot(qb);
+    const double abs_d = std::abs(d);
+    sign_b_ = d < 0.0 ? -1.0 : 1.0;
+    theta_ = 0.0;
+    if (abs_d < 1.0 - std::numeric_limits<double>::epsilon()) {
+      theta_ = std::acos(abs_d);
+      inv_sin_theta_ = 1.0 / std::sin(theta_);
+    }
+    interval_ready_ = true;
+  }
+
+  const std::vector<StampedPose>& samples_;
+  Pose body_from_sensor_;
+  bool interval_ready_ = false;
+  std::size_t before_ = 0;
+  double theta_ = 0.0;  // 0: the two orientations are equal to rounding, interpolate linearly
+  double inv_sin_theta_ = 1.0;
+  double sign_b_ = 1.0;
+};
 
 }  // namespace
 
@@ -92,6 +161,18 @@ Mid360Sensor::Mid360Sensor(const Mid360SensorConfig& config, const Scene& scene,
 
 msgs::LidarFrame Mid360Sensor::capture(TimeNs t_begin, TimeNs t_end, const std::function<Pose(TimeNs)>& sensor_pose_at,
                                        TimeNs t_scene, CaptureStats* stats) const {
+  return captureWith(t_begin, t_end, sensor_pose_at, t_scene, stats);
+}
+
+msgs::LidarFrame Mid360Sensor::capture(TimeNs t_begin, TimeNs t_end, const std::vector<StampedPose>& body_trajectory,
+                                       TimeNs t_scene, CaptureStats* stats) const {
+  SensorPoseAlongTrajectory sensor_pose_at(body_trajectory, config_.body_from_lidar);
+  return captureWith(t_begin, t_end, sensor_pose_at, t_scene, stats);
+}
+
+template <class SensorPoseAt>
+msgs::LidarFrame Mid360Sensor::captureWith(TimeNs t_begin, TimeNs t_end, SensorPoseAt& sensor_pose_at, TimeNs t_scene,
+                                           CaptureStats* stats) const {
   if (t_begin < 0 || t_end < t_begin) throw std::invalid_argument("Mid360Sensor::capture: need 0 <= t_begin <= t_end");
   if (t_end - t_begin > 4 * kNsPerSecond) {
     throw std::invalid_argument("Mid360Sensor::capture: a frame may span at most 4 s (32-bit time offsets)");

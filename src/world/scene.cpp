@@ -21,6 +21,17 @@ constexpr unsigned kSolidGeometry = 0;
 constexpr unsigned kPartialGeometry = 1;
 constexpr unsigned kCurveGeometry = 2;
 
+// Longest piece of a curve segment in the Embree scene (see Impl::piecesOf). Measured on
+// mavic-bench (docs/world.md): 0.5 m gives +5 % rays/s, 0.25 m +8 %, 0.12 m no more.
+constexpr double kMaxCurvePiece_m = 0.25;
+
+// Embree 3.13's acceleration structure for curves: a 4-wide BVH of oriented boxes over curve4i
+// leaves instead of the default 8-wide one over curve8v, +5 % rays/s on mavic-bench with the
+// pieces above. Embree then uses its plain (not watertight) curve intersector; the robust scene
+// flag below is kept for the triangles, where it matters. An Embree without this structure stops
+// the scene build with an error (never a silent fallback).
+constexpr const char* kEmbreeDeviceConfig = "hair_accel=bvh4obb.virtualcurve4i";
+
 // The intersect context handed to Embree, extended with the batch's rays so that the
 // pass-through filter can read each ray's 64-bit id (Embree's own ray id field is 32-bit and
 // carries the ray's index in the batch).
@@ -123,12 +134,33 @@ struct Scene::Impl {
     triangle_count += n_triangles;
   }
 
+  // Embree segments of one world segment: pieces of at most kMaxCurvePiece_m. A round cone split
+  // at a point of its axis, with the radius interpolated linearly there, is exactly the union of
+  // its two pieces (the sphere of the interpolated radius touches the same tangent cone), so
+  // this changes no shape; it only gives the BVH tighter boxes around long diagonal segments.
+  static int piecesOf(const CurvePoint& a, const CurvePoint& b) {
+    const double length = (b.position - a.position).cast<double>().norm();
+    return std::max(1, static_cast<int>(std::ceil(length / kMaxCurvePiece_m)));
+  }
+
   void buildCurves(const World& world) {
-    std::size_t n_vertices = 0, n_segments = 0;
-    for (const auto& c : world.curves) {
+    std::size_t n_vertices = 0, n_segments = 0, n_world_segments = 0;
+    for (std::size_t ci = 0; ci < world.curves.size(); ++ci) {
+      const Curve& c = world.curves[ci];
       if (c.points.size() < 2) continue;
-      n_vertices += c.points.size();
-      n_segments += c.points.size() - 1;
+      for (const CurvePoint& p : c.points) {
+        if (!p.position.allFinite() || !std::isfinite(p.radius) || p.radius <= 0.0f) {
+          throw std::invalid_argument("Scene: curve " + std::to_string(ci) +
+                                      " has a non-finite point or a radius that is not positive");
+        }
+      }
+      std::size_t pieces = 0;
+      for (std::size_t k = 0; k + 1 < c.points.size(); ++k) {
+        pieces += static_cast<std::size_t>(piecesOf(c.points[k], c.points[k + 1]));
+      }
+      n_segments += pieces;
+      n_vertices += pieces + 1;
+      n_world_segments += c.points.size() - 1;
     }
     if (n_segments == 0) return;
     RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
@@ -143,29 +175,36 @@ struct Scene::Impl {
     curve_object.reserve(n_segments);
     std::size_t vi = 0, si = 0;
     const auto first_curve = world.firstCurveId();
+    auto addVertex = [&](const Vec3f& position, float radius) {
+      v[4 * vi] = position.x();
+      v[4 * vi + 1] = position.y();
+      v[4 * vi + 2] = position.z();
+      v[4 * vi + 3] = radius;
+      ++vi;
+    };
     for (std::size_t ci = 0; ci < world.curves.size(); ++ci) {
       const Curve& c = world.curves[ci];
       if (c.points.size() < 2) continue;
-      for (std::size_t k = 0; k < c.points.size(); ++k) {
-        const CurvePoint& p = c.points[k];
-        if (!p.position.allFinite() || !std::isfinite(p.radius) || p.radius <= 0.0f) {
-          throw std::invalid_argument("Scene: curve " + std::to_string(ci) +
-                                      " has a non-finite point or a radius that is not positive");
+      const std::size_t first_vertex = vi;
+      for (std::size_t k = 0; k + 1 < c.points.size(); ++k) {
+        const CurvePoint& a = c.points[k];
+        const CurvePoint& b = c.points[k + 1];
+        const int pieces = piecesOf(a, b);
+        for (int j = 0; j < pieces; ++j) {
+          const float u = static_cast<float>(j) / static_cast<float>(pieces);
+          addVertex(a.position + u * (b.position - a.position), a.radius + u * (b.radius - a.radius));
         }
-        v[4 * vi] = p.position.x();
-        v[4 * vi + 1] = p.position.y();
-        v[4 * vi + 2] = p.position.z();
-        v[4 * vi + 3] = p.radius;
-        if (k + 1 < c.points.size()) {
-          idx[si] = static_cast<std::uint32_t>(vi);
-          std::uint8_t f = 0;
-          if (k > 0) f |= RTC_CURVE_FLAG_NEIGHBOR_LEFT;
-          if (k + 2 < c.points.size()) f |= RTC_CURVE_FLAG_NEIGHBOR_RIGHT;
-          flags[si] = f;
-          curve_object.push_back(first_curve + static_cast<std::uint32_t>(ci));
-          ++si;
-        }
-        ++vi;
+      }
+      addVertex(c.points.back().position, c.points.back().radius);
+      const std::size_t last_vertex = vi - 1;
+      for (std::size_t s = first_vertex; s < last_vertex; ++s) {
+        idx[si] = static_cast<std::uint32_t>(s);
+        std::uint8_t f = 0;
+        if (s > first_vertex) f |= RTC_CURVE_FLAG_NEIGHBOR_LEFT;
+        if (s + 1 < last_vertex) f |= RTC_CURVE_FLAG_NEIGHBOR_RIGHT;
+        flags[si] = f;
+        curve_object.push_back(first_curve + static_cast<std::uint32_t>(ci));
+        ++si;
       }
     }
     curve_vertices = v;
@@ -173,7 +212,7 @@ struct Scene::Impl {
     rtcCommitGeometry(geom);
     rtcAttachGeometryByID(scene, geom, kCurveGeometry);
     rtcReleaseGeometry(geom);
-    curve_segment_count = n_segments;
+    curve_segment_count = n_world_segments;
 
     curve_query_scene = rtcNewScene(device);
     RTCGeometry proxy = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
@@ -297,10 +336,12 @@ struct Scene::Impl {
 
 Scene::Scene(const World& world) : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
-  s.device = rtcNewDevice(nullptr);
+  s.device = rtcNewDevice(kEmbreeDeviceConfig);
   if (!s.device) throw std::runtime_error("Embree: cannot create a device");
   s.scene = rtcNewScene(s.device);
-  // Robust (watertight) traversal: a beam exactly along a shared edge must not leak through.
+  // Robust (watertight) traversal of the triangles: without it a beam exactly along a shared edge
+  // leaks through (a closed room loses beams: Mid360Sensor.OneSecondCaptureHasTheFieldOfView...
+  // fails). It costs 9 % rays/s on mavic-bench, and is kept.
   rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(s.scene, RTC_BUILD_QUALITY_HIGH);
   auto requireReflectivity = [](float r) {
@@ -371,8 +412,9 @@ void Scene::intersect(std::span<const RayQuery> rays, std::span<const ActorShape
   RayContext ctx;
   rtcInitIntersectContext(&ctx.embree);
   ctx.rays = rays.data();
-  // One ray at a time: measured faster than 8-wide packets or ray streams on these scenes, whose
-  // rays scatter through foliage and thin branches after a few metres.
+  // One ray at a time. 8-wide packets of consecutive firings were only 2-3 % faster (they scatter
+  // through foliage and thin branches after a few metres), and a packet's answer in an exact tie
+  // could depend on its other rays; a single ray's answer depends on that ray alone.
   for (std::size_t i = 0; i < rays.size(); ++i) {
     const RayQuery& q = rays[i];
     requireFinite(q.origin, "ray origin");

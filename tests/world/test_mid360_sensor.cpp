@@ -97,6 +97,24 @@ TEST(Mid360Sensor, OneSecondCaptureHasTheFieldOfViewRateAndLines) {
   for (const int n : azimuth_sectors) EXPECT_NEAR(n, 200000 / 36, 200000 / 36 * 0.05) << "360 degrees, evenly";
 }
 
+TEST(Mid360Sensor, PatternDirectionIsTheClosedFormOfItsAzimuthAndElevation) {
+  // direction() avoids libm for speed; it must stay the function of (time, line) that its
+  // azimuth and elevation define, far below the 1e-6 rad a consumer could notice.
+  const msgs::Mid360Pattern pattern;
+  double worst = 0.0;
+  for (const TimeNs start : {TimeNs{0}, fromSeconds(3600.0) + 123}) {
+    const std::uint64_t k0 = pattern.firstFiringAtOrAfter(start);
+    for (std::uint64_t k = k0; k < k0 + 200000; ++k) {
+      const TimeNs t = pattern.firingTime(k);
+      const int line = pattern.firingLine(k);
+      const double az = pattern.azimuth(t), el = pattern.elevation(t, line);
+      const Vec3 expected(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      worst = std::max(worst, (pattern.direction(t, line) - expected).norm());
+    }
+  }
+  EXPECT_LT(worst, 1e-13) << "rad";
+}
+
 TEST(Mid360Sensor, SkyGivesInvalidPointsExactlyAtTheOrigin) {
   const World empty;
   const Scene scene(empty);
@@ -225,6 +243,43 @@ TEST(Mid360Sensor, MotionDistortionIsConsistentWithThePoseAtEachFiring) {
   EXPECT_LT(quantile(with_firing_pose, 1.0), 1e-3);
   // With the frame's start pose the frame is visibly smeared (up to 0.17 m and 3 degrees).
   EXPECT_GT(quantile(with_start_pose, 0.9), 0.08);
+}
+
+TEST(Mid360Sensor, CaptureFromATrajectoryMatchesThePoseCallback) {
+  // The trajectory overload walks the samples and sets the slerp up once per interval; its frames
+  // must be those of poseAt() composed with the extrinsic, for dense (1 kHz) and sparse (0.1 s:
+  // large angles) samples, quaternions of either sign, and frames running past the last sample.
+  const World w = room(8.0);
+  const Scene scene(w);
+  const Mid360Sensor sensor(Mid360SensorConfig{}, scene, 5);
+  const Vec3 axis = Vec3(0.3, -0.2, 1.0).normalized();
+  for (const TimeNs spacing : {fromSeconds(0.001), fromSeconds(0.1)}) {
+    std::vector<StampedPose> body;
+    for (TimeNs t = 0; t <= fromSeconds(0.3); t += spacing) {
+      const double s = toSeconds(t);
+      Quat q(Eigen::AngleAxisd(degToRad(150.0) * s, axis));
+      if ((t / spacing) % 2 == 1) q.coeffs() = -q.coeffs();  // the same rotation
+      body.push_back({t, Pose{Vec3(-2.0 + 4.0 * s, 0.5 * s * s, 0.3), q}});
+    }
+    const auto pose_at = [&](TimeNs t) { return poseAt(body, t).compose(sensor.bodyFromLidar()); };
+    const TimeNs period = sensor.framePeriod();
+    std::size_t compared = 0;
+    for (TimeNs t0 = 0; t0 < fromSeconds(0.35); t0 += period) {
+      const auto expected = sensor.capture(t0, t0 + period, pose_at, t0);
+      const auto frame = sensor.capture(t0, t0 + period, body, t0);
+      ASSERT_EQ(frame.points.size(), expected.points.size());
+      for (std::size_t i = 0; i < frame.points.size(); ++i) {
+        const auto& p = frame.points[i];
+        const auto& q = expected.points[i];
+        ASSERT_EQ(msgs::isInvalidReturn(p), msgs::isInvalidReturn(q)) << "point " << i << " of the frame at " << t0;
+        EXPECT_LT((Vec3(p.x, p.y, p.z) - Vec3(q.x, q.y, q.z)).norm(), 1e-5);
+        EXPECT_EQ(p.reflectivity, q.reflectivity);
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, 60000u);
+  }
+  EXPECT_THROW(sensor.capture(0, sensor.framePeriod(), std::vector<StampedPose>{}, 0), std::invalid_argument);
 }
 
 TEST(Mid360Sensor, FramesAreDeterministicWhateverTheCaptureOrder) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "slopenav/common/rng.hpp"
@@ -129,6 +130,63 @@ TEST(Scene, OneCentimetreWireAtTenMetresIsHitExactlyWithinItsRadius) {
     EXPECT_NEAR(hit->distance, expected, 1e-3);  // float precision of a grazing hit
   }
   for (const double k : {1.02, 1.5, 3.0}) EXPECT_FALSE(beamPassingAt(k * radius).has_value()) << "offset " << k << " radii";
+}
+
+TEST(Scene, LongTaperedBentBranchIsHitWhereSphereTracingMeetsItsSurface) {
+  // Segments of about 1 m, longer than the scene's internal pieces: the tube Embree traces must
+  // be the world's (the union of the round cones), joints and taper included.
+  Curve branch;
+  branch.kind = ObjectKind::Branch;
+  branch.reflectivity = 0.3f;
+  branch.points = {{Vec3f(0, 0, 0), 0.04f}, {Vec3f(0.6f, 0.1f, 0.9f), 0.03f}, {Vec3f(0.8f, 0.5f, 1.8f), 0.02f},
+                   {Vec3f(0.5f, 0.9f, 2.6f), 0.01f}};
+  World w;
+  w.curves.push_back(branch);
+  w.updateBounds();
+  const Scene scene(w);
+  auto signedDistance = [&](const Vec3& p) {
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k + 1 < branch.points.size(); ++k) {
+      const auto& a = branch.points[k];
+      const auto& b = branch.points[k + 1];
+      d = std::min(d, closestOnRoundCone(p, a.position.cast<double>(), a.radius, b.position.cast<double>(), b.radius).distance);
+    }
+    return d;
+  };
+  const Vec3 origin(3.0, -4.0, 1.2);
+  Rng rng(7);
+  int hits = 0, compared = 0;
+  for (int i = 0; i < 2000; ++i) {
+    // Aim at a random point of the axis, offset by up to 1.5 times the local radius.
+    const std::size_t k = rng.uniformIndex(branch.points.size() - 1);
+    const double u = rng.uniform();
+    const Vec3 a = branch.points[k].position.cast<double>(), b = branch.points[k + 1].position.cast<double>();
+    const double r = branch.points[k].radius + u * (branch.points[k + 1].radius - branch.points[k].radius);
+    const Vec3 target = a + u * (b - a) + 1.5 * r * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const Vec3 dir = (target - origin).normalized();
+    // Sphere tracing on the exact signed distance; `closest` is the ray's closest approach.
+    double t = 0.0, closest = std::numeric_limits<double>::infinity();
+    bool traced_hit = false;
+    for (int step = 0; step < 20000 && t < 10.0; ++step) {
+      const double d = signedDistance(origin + t * dir);
+      closest = std::min(closest, d);
+      if (d < 1e-7) {
+        traced_hit = true;
+        break;
+      }
+      t += d;
+    }
+    const auto hit = scene.intersect(origin, dir, 10.0, static_cast<std::uint64_t>(i), 0);
+    if (!traced_hit && closest < 1e-4) continue;  // grazing within float precision: either answer
+    ASSERT_EQ(hit.has_value(), traced_hit) << "ray " << i;
+    ++compared;
+    if (!traced_hit) continue;
+    ++hits;
+    EXPECT_NEAR(hit->distance, t, 2e-4) << "ray " << i;
+    EXPECT_EQ(hit->kind, ObjectKind::Branch);
+  }
+  EXPECT_GT(compared, 1900);
+  EXPECT_GT(hits, 500);
 }
 
 TEST(Scene, HitDistanceOnAPlaneIsExact) {

@@ -123,7 +123,6 @@ class Simulator {
  private:
   void captureLidarFrame();
   void checkContacts();
-  Pose lidarPoseAt(TimeNs t) const;
 
   Scenario scenario_;
   SimulatorConfig config_;

@@ -69,6 +69,11 @@ class Mid360Sensor {
   /// sensor_pose_at(firing time) (the LiDAR's world pose), actors frozen at t_scene.
   msgs::LidarFrame capture(TimeNs t_begin, TimeNs t_end, const std::function<Pose(TimeNs)>& sensor_pose_at,
                            TimeNs t_scene, CaptureStats* stats = nullptr) const;
+  /// The same, cast from the body's sampled trajectory (sorted by stamp; the pose at a firing is
+  /// poseAt(body_trajectory, t).compose(bodyFromLidar()), to 1e-15 rad): the samples are walked
+  /// in firing order and the slerp between two samples is set up once, not per beam.
+  msgs::LidarFrame capture(TimeNs t_begin, TimeNs t_end, const std::vector<StampedPose>& body_trajectory,
+                           TimeNs t_scene, CaptureStats* stats = nullptr) const;
 
   const Mid360SensorConfig& config() const { return config_; }
   const msgs::Mid360Pattern& pattern() const { return pattern_; }
@@ -80,6 +85,10 @@ class Mid360Sensor {
   double castRange() const { return cast_range_; }
 
  private:
+  template <class SensorPoseAt>
+  msgs::LidarFrame captureWith(TimeNs t_begin, TimeNs t_end, SensorPoseAt& sensor_pose_at, TimeNs t_scene,
+                               CaptureStats* stats) const;
+
   Mid360SensorConfig config_;
   msgs::Mid360Pattern pattern_;
   const Scene& scene_;
