@@ -81,8 +81,8 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   for (int k = 1; k <= std::min(reach, side - 1); ++k) {
     const int layer = entering - direction * k;
     if (knownIn(layer) == 0) continue;
-    forEachInSlab(layer, [&](const Vec3i& idx, std::uint32_t) {
-      const Occupancy state = occupancy(idx);
+    forEachInSlab(layer, [&](const Vec3i& idx, std::uint32_t slot) {
+      const Occupancy state = model_.classify(cells_[slot].log_odds);
       if (state == Occupancy::Unknown) return;
       inflation_.addToEnteringSlab(window_, idx, state, axis, entering);
       if (frontiers_ && k == 1 && state == Occupancy::Free) {

@@ -1,7 +1,10 @@
 #include "slopenav/mapping/occupancy_map.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <stdexcept>
 
 #include "segment_clip.hpp"
@@ -158,13 +161,20 @@ void OccupancyMap::collectRayCells(const Ray& ray, std::vector<std::uint32_t>& s
   const double resolution = config_.resolution;
   auto collectCells = [&](const Vec3& a, const Vec3& b) {
     // The ends lie in the window box; a clipped end on its far faces falls in a cell just outside.
-    traverseSegment(a, b, resolution, [&](const Vec3i& idx) {
-      if (!window_.contains(idx)) return true;
+    // The walk stays in the box of its end cells (per axis it moves monotonically from one to
+    // the other), so when both are in the window every cell is and the per-cell check is
+    // dropped (most runs).
+    auto collect = [&](const Vec3i& idx) {
       const std::uint32_t slot = window_.slotOf(idx);
       prefetchForWrite(&cells_[slot]);
       slots.push_back(slot);
       return true;
-    });
+    };
+    if (window_.contains(cellIndexOf(a, resolution)) && window_.contains(cellIndexOf(b, resolution))) {
+      traverseSegment(a, b, resolution, collect);
+    } else {
+      traverseSegment(a, b, resolution, [&](const Vec3i& idx) { return !window_.contains(idx) || collect(idx); });
+    }
   };
   // The ray walks the bricks first. A settled brick (each cell at the free clamp or already
   // updated in this frame, as close to the sensor, where the rays of a frame converge) cannot
@@ -188,27 +198,37 @@ void OccupancyMap::collectRayCells(const Ray& ray, std::vector<std::uint32_t>& s
       t_out = std::min(t_out, std::max(t_lo, t_hi));
     }
   };
-  bool in_run = false, first_brick = true;
+  // Most bricks are passed over (settled, outside a run) or extend a run, so that is all the
+  // visitor of the brick walk does; starting and ending a run are the rare cases.
+  bool in_run = false;
+  std::uint64_t passed_over = 0;
   Vec3 run_start = ray.origin;
-  Vec3i previous = Vec3i::Zero();
-  traverseSegment(ray.origin, ray.end, brick_size, [&](const Vec3i& brick) {
-    const bool settled = brickSettled(window_.brickSlotOf(brick));
-    stats.bricks_passed_over += settled ? 1 : 0;
+  Vec3i last_in_run = Vec3i::Zero();
+  auto startRun = [&](const Vec3i& brick) {
+    in_run = true;
     double t_in, t_out;
-    if (!settled && !in_run) {
-      in_run = true;
-      enterAndLeave(brick, t_in, t_out);
-      run_start = first_brick || t_in > t_out ? ray.origin : ray.origin + t_in * d;
-    } else if (settled && in_run) {
-      in_run = false;
-      enterAndLeave(previous, t_in, t_out);
-      collectCells(run_start, t_in > t_out ? ray.end : ray.origin + t_out * d);
+    enterAndLeave(brick, t_in, t_out);
+    // The bricks before a run are all passed over: with none yet, the run starts the ray.
+    run_start = passed_over == 0 || t_in > t_out ? ray.origin : ray.origin + t_in * d;
+  };
+  auto endRun = [&] {
+    in_run = false;
+    double t_in, t_out;
+    enterAndLeave(last_in_run, t_in, t_out);
+    collectCells(run_start, t_in > t_out ? ray.end : ray.origin + t_out * d);
+  };
+  traverseSegment(ray.origin, ray.end, brick_size, [&](const Vec3i& brick) {
+    if (brickSettled(window_.brickSlotOf(brick))) {
+      if (in_run) endRun();
+      ++passed_over;
+    } else {
+      if (!in_run) startRun(brick);
+      last_in_run = brick;
     }
-    first_brick = false;
-    previous = brick;
     return true;
   });
   if (in_run) collectCells(run_start, ray.end);
+  stats.bricks_passed_over += passed_over;
   stats.cells_traversed += slots.size();
 }
 
@@ -325,6 +345,39 @@ void OccupancyMap::updateFrontierCounts(const CellOffsets& offsets, const Vec3i&
   }
 }
 
+void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta) {
+  // Each x-row of the 3 x 3 x 3 block is three consecutive cells. Their N_f bytes change with one
+  // 16-byte add per aligned block of four cells the row touches (one, or two where it straddles
+  // blocks): 9 to 18 vector adds instead of 27 byte adds. Aligned, so that the updates of
+  // neighbouring changes hit identical blocks (a partly overlapping one would stall on store
+  // forwarding). The other bytes of the cells get 0.
+  static_assert(sizeof(Cell) == 4);
+  constexpr std::size_t kCellsPerBlock = 16 / sizeof(Cell);
+  static constexpr auto kMasks = [] {
+    std::array<std::array<std::uint8_t, 32>, kCellsPerBlock> masks{};
+    for (std::size_t phase = 0; phase < kCellsPerBlock; ++phase)
+      for (std::size_t i = 0; i < 3; ++i) masks[phase][(phase + i) * sizeof(Cell) + offsetof(Cell, n_f)] = 0xff;
+    return masks;
+  }();
+  // Rows start at dx = -1 and x-rows hold a multiple of 4 cells (window sides are powers of two
+  // >= 4): every row has the same phase.
+  const std::uint32_t phase = (slot - 1) & (kCellsPerBlock - 1);
+  const std::size_t blocks = phase + 3 > kCellsPerBlock ? 2 : 1;
+  // delta = -1 adds 255 to the byte: the same modulo 256.
+  const auto delta_byte = static_cast<std::uint8_t>(delta);
+  std::array<std::uint8_t, 32> add;
+  for (std::size_t i = 0; i < add.size(); ++i) add[i] = kMasks[phase][i] & delta_byte;
+  for (const std::int32_t row : frontier_offsets_.rowStarts()) {
+    auto* block = reinterpret_cast<std::uint8_t*>(cells_.data() + (static_cast<std::int64_t>(slot) + row - phase));
+    for (std::size_t b = 0; b < blocks; ++b) {
+      std::array<std::uint8_t, 16> bytes;
+      std::memcpy(bytes.data(), block + 16 * b, sizeof(bytes));
+      for (std::size_t i = 0; i < 16; ++i) bytes[i] = static_cast<std::uint8_t>(bytes[i] + add[16 * b + i]);
+      std::memcpy(block + 16 * b, bytes.data(), sizeof(bytes));
+    }
+  }
+}
+
 void OccupancyMap::updateCounters(FrameStats& stats) {
   Stopwatch stage;
   // The counters a change updates are requested a few changes ahead, so that their cache
@@ -353,7 +406,13 @@ void OccupancyMap::updateCounters(FrameStats& stats) {
       }
       const StateChange& c = changes_[i];
       const int delta = (c.to == Occupancy::Free ? 1 : 0) - (c.from == Occupancy::Free ? 1 : 0);
-      if (delta != 0) updateFrontierCounts(frontier_offsets_, window_.indexOfSlot(c.slot), c.slot, delta);
+      if (delta == 0) continue;
+      const Vec3i idx = window_.indexOfSlot(c.slot);
+      if (window_.holdsNeighbourhood(idx, frontier_offsets_.lower(), frontier_offsets_.upper())) {
+        addToFrontierBlock(c.slot, delta);
+      } else {
+        updateFrontierCounts(frontier_offsets_, idx, c.slot, delta);
+      }
     }
   }
   stats.time.frontiers_ms = stage.elapsedMs();

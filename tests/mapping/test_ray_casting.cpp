@@ -129,6 +129,7 @@ TEST(RayCasting, TrajectoryCursorMatchesSensorPoseAt) {
     Pose p;
     p.position = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
     p.orientation = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized();
+    if (i == 8) p.orientation = f.sensor_trajectory.back().pose.orientation;  // slerp's linear case
     f.sensor_trajectory.push_back({t, p});
     if (i != 4) t += static_cast<TimeNs>(rng.uniformIndex(5'000'000));  // one repeated stamp
   }
@@ -140,8 +141,9 @@ TEST(RayCasting, TrajectoryCursorMatchesSensorPoseAt) {
   for (const TimeNs s : times) {
     const Pose expected = f.sensorPoseAt(s);
     const Pose got = cursor.poseAt(s);
-    ASSERT_LT((cursor.positionAt(s) - expected.position).norm(), 1e-12) << s;
-    ASSERT_LT((got.position - expected.position).norm(), 1e-12) << s;
-    ASSERT_LT(got.orientation.angularDistance(expected.orientation), 1e-9) << s;
+    // Bit for bit: the brute-force references of the other tests interpolate with sensorPoseAt.
+    ASSERT_EQ(cursor.positionAt(s), expected.position) << s;
+    ASSERT_EQ(got.position, expected.position) << s;
+    ASSERT_EQ(got.orientation.coeffs(), expected.orientation.coeffs()) << s;
   }
 }

@@ -133,6 +133,8 @@ class OccupancyMap final : public MapQuery {
   void collectRayCells(const Ray& ray, std::vector<std::uint32_t>& slots, FrameStats& stats) const;
   void updateCounters(FrameStats& stats);
   void updateFrontierCounts(const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta);
+  /// N_f += delta over the 3 x 3 x 3 block around a cell whose block holdsNeighbourhood.
+  void addToFrontierBlock(std::uint32_t slot, int delta);
 
   bool frontierAt(std::uint32_t slot, Occupancy state) const;
   /// Appends the centres of the cells overlapping `box` for which keep(slot, state).
