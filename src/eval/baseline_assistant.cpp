@@ -4,6 +4,23 @@
 
 namespace slopenav::eval {
 
+namespace {
+
+// Two unit vectors across a unit direction: the horizontal `side` and `up` = side x direction
+// (a vertical direction takes +x as its side).
+struct Across {
+  Vec3 side, up;
+};
+
+Across acrossOf(const Vec3& direction) {
+  Vec3 side = direction.cross(Vec3::UnitZ());
+  if (side.norm() < 1e-6) side = Vec3::UnitX();
+  side.normalize();
+  return {side, side.cross(direction)};
+}
+
+}  // namespace
+
 const char* toString(BaselineMode mode) {
   switch (mode) {
     case BaselineMode::Brake: return "brake";
@@ -62,10 +79,7 @@ double BaselineAssistant::seenDepth(const sim::Simulator& sim, Vec3 origin, cons
 }
 
 double BaselineAssistant::freeDistance(const sim::Simulator& sim, const Vec3& direction) const {
-  Vec3 side = direction.cross(Vec3::UnitZ());
-  if (side.norm() < 1e-6) side = Vec3::UnitX();
-  side.normalize();
-  const Vec3 up = side.cross(direction);
+  const auto [side, up] = acrossOf(direction);
   const double body = sim.config().vehicle.vehicle.quadrotor.size();
   const double half_width = body + params_.clearance_m;
   const double half_height = body + params_.vertical_clearance_share * params_.clearance_m;
@@ -104,10 +118,7 @@ void BaselineAssistant::decide(const sim::Simulator& sim) {
   // Bypass: the closest direction to the commanded one (deviations of 15..75 deg, around the
   // commanded direction) whose corridor with the clearance is free far enough.
   const double needed = speed * params_.lookahead_s + params_.brake_margin_m;
-  Vec3 side = wanted.cross(Vec3::UnitZ());
-  if (side.norm() < 1e-6) side = Vec3::UnitY();
-  side.normalize();
-  const Vec3 up = side.cross(wanted);
+  const auto [side, up] = acrossOf(wanted);
   for (double deviation_deg = 15.0; deviation_deg <= 75.0; deviation_deg += 15.0) {
     const double dev = degToRad(deviation_deg);
     for (int k = 0; k < 8; ++k) {
