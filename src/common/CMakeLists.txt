@@ -1,3 +1,3 @@
 slopenav_module(common
-  SOURCES types.cpp rng.cpp stats.cpp config.cpp tum.cpp point_cloud_ply.cpp
+  SOURCES types.cpp rng.cpp stats.cpp config.cpp tum.cpp point_cloud_ply.cpp huge_page_allocator.cpp
   DEPS Eigen3::Eigen yaml-cpp fmt::fmt spdlog::spdlog)

@@ -27,7 +27,7 @@ void InflationCounters::resetAll() {
   std::fill(n_unk_.begin(), n_unk_.end(), static_cast<std::uint16_t>(unknown_offsets_.size()));
 }
 
-void InflationCounters::scatter(const RingWindow& window, std::vector<std::uint16_t>& counters,
+void InflationCounters::scatter(const RingWindow& window, HugePageVector<std::uint16_t>& counters,
                                 const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta) {
   if (window.size().x() % 8 == 0 && window.holdsNeighbourhood(idx, offsets.lower(), offsets.upper())) {
     // Fast path (most cells): the whole neighbourhood is in the window and does not wrap, so
@@ -53,7 +53,7 @@ void InflationCounters::scatter(const RingWindow& window, std::vector<std::uint1
   addInWindow(window, counters, offsets.offsets(), idx, delta);
 }
 
-void InflationCounters::addInWindow(const RingWindow& window, std::vector<std::uint16_t>& counters,
+void InflationCounters::addInWindow(const RingWindow& window, HugePageVector<std::uint16_t>& counters,
                                     std::span<const Vec3i> offsets, const Vec3i& idx, int delta) {
   window.forEachInWindow(idx, offsets, [&](std::uint32_t target) {
     std::uint16_t& c = counters[kPadding + target];
@@ -101,7 +101,7 @@ void InflationCounters::addToEnteringSlab(const RingWindow& window, const Vec3i&
                                           int slab_coordinate) {
   if (state == Occupancy::Unknown) return;
   const int component = slab_coordinate - idx[axis];
-  auto addOver = [&](std::vector<std::uint16_t>& counters, const CellOffsets& offsets, int delta) {
+  auto addOver = [&](HugePageVector<std::uint16_t>& counters, const CellOffsets& offsets, int delta) {
     if (std::abs(component) <= offsets.reach()) {
       addInWindow(window, counters, offsets.withComponent(axis, component), idx, delta);
     }

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "slopenav/common/huge_page_allocator.hpp"
 #include "slopenav/mapping/cell_offsets.hpp"
 #include "slopenav/mapping/map_config.hpp"
 #include "slopenav/mapping/map_query.hpp"
@@ -63,9 +64,9 @@ class InflationCounters {
   // the first and last cell.
   static constexpr std::size_t kPadding = 64;
 
-  static void scatter(const RingWindow& window, std::vector<std::uint16_t>& counters, const CellOffsets& offsets,
+  static void scatter(const RingWindow& window, HugePageVector<std::uint16_t>& counters, const CellOffsets& offsets,
                       const Vec3i& idx, std::uint32_t slot, int delta);
-  static void addInWindow(const RingWindow& window, std::vector<std::uint16_t>& counters,
+  static void addInWindow(const RingWindow& window, HugePageVector<std::uint16_t>& counters,
                           std::span<const Vec3i> offsets, const Vec3i& idx, int delta);
 
   bool unknown_inflation_;
@@ -74,8 +75,8 @@ class InflationCounters {
   // The parts of the offset sets beyond a cell's slab, per (axis, side), for sliding.
   std::vector<CellOffsets> occupied_beyond_slab_;
   std::vector<CellOffsets> unknown_beyond_slab_;
-  std::vector<std::uint16_t> n_occ_;  // kPadding + cells + kPadding
-  std::vector<std::uint16_t> n_unk_;  // empty when unknown inflation is off
+  HugePageVector<std::uint16_t> n_occ_;  // kPadding + cells + kPadding
+  HugePageVector<std::uint16_t> n_unk_;  // empty when unknown inflation is off
 };
 
 }  // namespace slopenav::mapping

@@ -19,6 +19,7 @@
 #include <span>
 #include <vector>
 
+#include "slopenav/common/huge_page_allocator.hpp"
 #include "slopenav/mapping/frame_stats.hpp"
 #include "slopenav/mapping/log_odds.hpp"
 #include "slopenav/mapping/map_config.hpp"
@@ -149,7 +150,7 @@ class OccupancyMap final : public MapQuery {
   CellOffsets frontier_offsets_;
   std::vector<CellOffsets> frontier_beyond_slab_;  // per (axis, side), for sliding
   int slide_threshold_cells_;
-  std::vector<Cell> cells_;
+  HugePageVector<Cell> cells_;
   // Per slot brick, how many of its cells are at the free clamp (where a miss changes nothing),
   // and how many others this frame has already updated (where a miss is ignored): rays pass
   // over the bricks where the two add up to every cell, since no cell of them can change.
