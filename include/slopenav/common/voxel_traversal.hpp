@@ -6,7 +6,9 @@
 // with b's. It always terminates: it makes at most |di| + |dj| + |dk| + 1 visits, whatever the
 // rounding, so a degenerate or huge segment cannot loop forever.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 
@@ -58,13 +60,57 @@ int traverseSegment(const Vec3& a, const Vec3& b, double resolution, Visitor&& v
   }
   int visited = 1;
   if (!visit(static_cast<const Vec3i&>(cell))) return visited;
+  // The walk itself runs on the boundary parameters in fixed point (units of 2^-54 of the
+  // segment; every parameter of a crossed boundary is in [0, 1]): integer comparisons and
+  // selects compile to conditional moves, where doubles would branch on every step (the step
+  // axis of a slanted ray is unpredictable), and integer sums accumulate no rounding. The visits
+  // are those of the same walk in doubles except where two boundaries are crossed within
+  // 2^-54 of the segment of each other (a corner), whose order is then the lowest axis first.
+  constexpr std::int64_t kNeverI = std::numeric_limits<std::int64_t>::max();
+  constexpr std::int64_t kFar = std::int64_t{1} << 62;  // parameters >= 256: never reached in practice
+  constexpr double kUnitsPerSegment = static_cast<double>(std::int64_t{1} << 54);
+  auto fixed = [&](double t) -> std::int64_t {
+    if (t == kNever) return kNeverI;
+    return t <= 0.0 ? 0 : (t < 256.0 ? static_cast<std::int64_t>(t * kUnitsPerSegment) : kFar);
+  };
+  std::int64_t tx = fixed(t_max[0]), ty = fixed(t_max[1]), tz = fixed(t_max[2]);
+  // An increment is only added while the axis has boundaries left, which needs |d| >= one cell
+  // and so a t_delta <= 1; kFar keeps even a pathological sum below the int64 limit.
+  const std::int64_t dx = std::min(fixed(t_delta[0]), kFar), dy = std::min(fixed(t_delta[1]), kFar),
+                     dz = std::min(fixed(t_delta[2]), kFar);
+  int rx = remaining[0], ry = remaining[1], rz = remaining[2];
   for (; steps_left > 0; --steps_left) {
     // Step along the axis whose next boundary comes first (the lowest axis on a tie); when no
-    // eligible boundary is finite (overflowed parameters), along the last eligible axis.
-    int axis = t_max[0] <= t_max[1] && t_max[0] <= t_max[2] ? 0 : (t_max[1] <= t_max[2] ? 1 : 2);
-    if (t_max[axis] == kNever) axis = remaining[2] > 0 ? 2 : (remaining[1] > 0 ? 1 : 0);
-    cell[axis] += step[axis];
-    t_max[axis] = --remaining[axis] > 0 ? t_max[axis] + t_delta[axis] : kNever;
+    // eligible boundary is left (overflowed parameters), along the last eligible axis.
+    const std::int64_t first = std::min(tx, std::min(ty, tz));
+    if (first == kNeverI) [[unlikely]] {
+      // Every parameter stays kNeverI (adding to it would overflow).
+      if (rz > 0) {
+        cell.z() += step[2];
+        --rz;
+      } else if (ry > 0) {
+        cell.y() += step[1];
+        --ry;
+      } else {
+        cell.x() += step[0];
+        --rx;
+      }
+      ++visited;
+      if (!visit(static_cast<const Vec3i&>(cell))) break;
+      continue;
+    }
+    const bool take_x = tx == first;
+    const bool take_y = !take_x && ty == first;
+    const bool take_z = !take_x && !take_y;
+    cell.x() += take_x ? step[0] : 0;
+    cell.y() += take_y ? step[1] : 0;
+    cell.z() += take_z ? step[2] : 0;
+    rx -= take_x;
+    ry -= take_y;
+    rz -= take_z;
+    tx = take_x ? (rx > 0 ? tx + dx : kNeverI) : tx;
+    ty = take_y ? (ry > 0 ? ty + dy : kNeverI) : ty;
+    tz = take_z ? (rz > 0 ? tz + dz : kNeverI) : tz;
     ++visited;
     if (!visit(static_cast<const Vec3i&>(cell))) break;
   }
