@@ -70,7 +70,11 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   new_origin[axis] += direction;
   window_.setOrigin(new_origin);
   forEachInSlab(entering, [&](const Vec3i&, std::uint32_t slot) {
-    if (cells_[slot].log_odds == model_.clampMin()) --saturated_cells_[window_.brickOfSlot(slot)];
+    // Sliding runs before any update of the frame, when the settled cells are the clamped ones.
+    if (cells_[slot].log_odds == model_.clampMin()) {
+      --saturated_cells_[window_.brickOfSlot(slot)];
+      --settled_cells_[window_.brickOfSlot(slot)];
+    }
     cells_[slot] = Cell{};
     inflation_.resetEntering(slot);
   });

@@ -70,7 +70,7 @@ OccupancyMap::OccupancyMap(const MapConfig& config)
       slide_threshold_cells_(static_cast<int>(std::floor(config_.window.slide_threshold / config_.resolution + 1e-9))),
       cells_(window_.cellCount()),
       saturated_cells_(window_.brickCount(), 0),
-      updated_unsaturated_cells_(window_.brickCount(), 0) {
+      settled_cells_(window_.brickCount(), 0) {
   for (int axis = 0; axis < 3; ++axis) known_in_layer_[axis].assign(static_cast<std::size_t>(window_.size()[axis]), 0);
   // A clipped ray crosses at most the sum of the window sides in cells.
   for (auto& slots : ray_cells_) slots.reserve(static_cast<std::size_t>(window_.size().sum()) + 1);
@@ -85,7 +85,7 @@ void OccupancyMap::reset(const Vec3& center) {
   window_.centerOn(cellIndexOf(center, config_.resolution));
   std::fill(cells_.begin(), cells_.end(), Cell{});
   std::fill(saturated_cells_.begin(), saturated_cells_.end(), 0);
-  std::fill(updated_unsaturated_cells_.begin(), updated_unsaturated_cells_.end(), 0);
+  std::fill(settled_cells_.begin(), settled_cells_.end(), 0);
   for (auto& layers : known_in_layer_) std::fill(layers.begin(), layers.end(), 0);
   inflation_.resetAll();
 }
@@ -133,7 +133,7 @@ void OccupancyMap::beginFrame() {
     if (c.stamp != frame_stamp_) c.stamp = 0;
   }
   stamp_sweep_position_ = (stamp_sweep_position_ + chunk) & (n - 1);
-  std::fill(updated_unsaturated_cells_.begin(), updated_unsaturated_cells_.end(), 0);
+  std::copy(saturated_cells_.begin(), saturated_cells_.end(), settled_cells_.begin());
 }
 
 void OccupancyMap::update(Cell& cell, std::uint32_t slot, bool hit, FrameStats& stats) {
@@ -149,8 +149,9 @@ void OccupancyMap::update(Cell& cell, std::uint32_t slot, bool hit, FrameStats& 
     std::uint8_t& n = saturated_cells_[brick];
     n = static_cast<std::uint8_t>(after == saturation ? n + 1 : n - 1);
   }
-  // Now updated, the cell is counted once: by saturated_cells_ if at the clamp, here otherwise.
-  if (after != saturation) ++updated_unsaturated_cells_[brick];
+  // Now updated, the cell is settled for the rest of the frame; a cell that was at the clamp
+  // already counted as settled.
+  if (before != saturation) ++settled_cells_[brick];
   const Occupancy from = model_.classify(before);
   const Occupancy to = model_.classify(after);
   if (from != to) changes_.push_back({slot, from, to});

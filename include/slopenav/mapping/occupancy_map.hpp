@@ -127,7 +127,7 @@ class OccupancyMap final : public MapQuery {
   void update(Cell& cell, std::uint32_t slot, bool hit, FrameStats& stats);
   /// True when no cell of the slot brick can change under a miss in this frame.
   bool brickSettled(std::uint32_t brick_slot) const {
-    return saturated_cells_[brick_slot] + updated_unsaturated_cells_[brick_slot] == kCellsPerBrick;
+    return settled_cells_[brick_slot] == kCellsPerBrick;
   }
   /// One miss for every cell of the (clipped) rays that this frame has not updated yet.
   void castFreeRays(std::span<const Ray> rays, FrameStats& stats);
@@ -152,11 +152,13 @@ class OccupancyMap final : public MapQuery {
   int slide_threshold_cells_;
   HugePageVector<Cell> cells_;
   // Per slot brick, how many of its cells are at the free clamp (where a miss changes nothing),
-  // and how many others this frame has already updated (where a miss is ignored): rays pass
-  // over the bricks where the two add up to every cell, since no cell of them can change.
+  // and how many are settled: at the clamp or already updated in this frame (where a miss is
+  // ignored). Rays pass over the bricks whose cells are all settled, since none can change. The
+  // settled count starts each frame as the clamped count; the brick walk reads only it (one
+  // byte per brick, so that its 128 KiB stay in cache beside the cells' traffic).
   static constexpr int kCellsPerBrick = RingWindow::kBrickSide * RingWindow::kBrickSide * RingWindow::kBrickSide;
   std::vector<std::uint8_t> saturated_cells_;
-  std::vector<std::uint8_t> updated_unsaturated_cells_;  // cleared at the start of each frame
+  std::vector<std::uint8_t> settled_cells_;
   // Per axis and slot layer, how many known cells the window's layer holds: sliding skips the
   // layers that hold none.
   std::vector<std::int32_t> known_in_layer_[3];
