@@ -83,3 +83,24 @@ TEST(VoxelTraversal, AxisAlignedAndDegenerateSegmentsTerminate) {
   traverseSegment(Vec3(0, 0, 0), Vec3(1e4, 3e3, 1), 0.1, [&](const Vec3i&) { return ++n < 50; });
   EXPECT_EQ(n, 50);
 }
+
+TEST(VoxelTraversal, ABoundaryCrossedByADenormalStepIsStillWalkedCellByCell) {
+  // x crosses one boundary over 2e-310 m: its parameter increment overflows to +inf, which the
+  // walk must neither add nor let stall the other axis.
+  const Vec3 a(-1e-310, 0.05, 0.05), b(1e-310, 0.95, 0.05);
+  std::vector<Vec3i> visited;
+  const int n = traverseSegment(a, b, 0.1, [&](const Vec3i& c) {
+    visited.push_back(c);
+    return true;
+  });
+  ASSERT_EQ(n, 11);  // |di| + |dj| + |dk| + 1
+  ASSERT_EQ(visited.size(), 11u);
+  EXPECT_EQ(visited.front(), Vec3i(-1, 0, 0));
+  EXPECT_EQ(visited.back(), Vec3i(0, 9, 0));
+  for (std::size_t i = 1; i < visited.size(); ++i) EXPECT_EQ((visited[i] - visited[i - 1]).cwiseAbs().sum(), 1);
+  // The x boundary is crossed half-way, where y crosses its boundary at 0.5 m (which of the two
+  // comes first is a tie within rounding).
+  const auto before_x_step = std::count_if(visited.begin(), visited.end(), [](const Vec3i& c) { return c.x() == -1; });
+  EXPECT_GE(before_x_step, 5);
+  EXPECT_LE(before_x_step, 6);
+}

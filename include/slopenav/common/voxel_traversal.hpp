@@ -61,44 +61,39 @@ int traverseSegment(const Vec3& a, const Vec3& b, double resolution, Visitor&& v
   int visited = 1;
   if (!visit(static_cast<const Vec3i&>(cell))) return visited;
   // The walk itself runs on the boundary parameters in fixed point (units of 2^-54 of the
-  // segment; every parameter of a crossed boundary is in [0, 1]): integer comparisons and
-  // selects compile to conditional moves, where doubles would branch on every step (the step
-  // axis of a slanted ray is unpredictable), and integer sums accumulate no rounding. The visits
-  // are those of the same walk in doubles except where two boundaries are crossed within
-  // 2^-54 of the segment of each other (a corner), whose order is then the lowest axis first.
+  // segment): integer comparisons and selects compile to conditional moves, where doubles would
+  // branch on every step (the step axis of a slanted ray is unpredictable), and integer sums
+  // accumulate no rounding. The visits are those of the same walk in doubles except where two
+  // boundaries are crossed within 2^-54 of the segment of each other (a corner), whose order is
+  // then the lowest axis first.
   constexpr std::int64_t kNeverI = std::numeric_limits<std::int64_t>::max();
-  constexpr std::int64_t kFar = std::int64_t{1} << 62;  // parameters >= 256: never reached in practice
   constexpr double kUnitsPerSegment = static_cast<double>(std::int64_t{1} << 54);
-  auto fixed = [&](double t) -> std::int64_t {
-    if (t == kNever) return kNeverI;
-    return t <= 0.0 ? 0 : (t < 256.0 ? static_cast<std::int64_t>(t * kUnitsPerSegment) : kFar);
-  };
-  std::int64_t tx = fixed(t_max[0]), ty = fixed(t_max[1]), tz = fixed(t_max[2]);
-  // An increment is only added while the axis has boundaries left, which needs |d| >= one cell
-  // and so a t_delta <= 1; kFar keeps even a pathological sum below the int64 limit.
-  const std::int64_t dx = std::min(fixed(t_delta[0]), kFar), dy = std::min(fixed(t_delta[1]), kFar),
-                     dz = std::min(fixed(t_delta[2]), kFar);
-  int rx = remaining[0], ry = remaining[1], rz = remaining[2];
-  for (; steps_left > 0; --steps_left) {
-    // Step along the axis whose next boundary comes first (the lowest axis on a tie); when no
-    // eligible boundary is left (overflowed parameters), along the last eligible axis.
-    const std::int64_t first = std::min(tx, std::min(ty, tz));
-    if (first == kNeverI) [[unlikely]] {
-      // Every parameter stays kNeverI (adding to it would overflow).
-      if (rz > 0) {
-        cell.z() += step[2];
-        --rz;
-      } else if (ry > 0) {
-        cell.y() += step[1];
-        --ry;
-      } else {
-        cell.x() += step[0];
-        --rx;
-      }
-      ++visited;
-      if (!visit(static_cast<const Vec3i&>(cell))) break;
+  constexpr double kLimit = 256.0;  // parameters below it fit 2^62 units, their sums too
+  constexpr std::int64_t kFar = std::int64_t{1} << 62;
+  std::int64_t next[3], increment[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    next[axis] = kNeverI;
+    increment[axis] = 0;
+    if (remaining[axis] == 0) continue;
+    // Every parameter the axis reaches lies in [t_max, t_last], within [0, 1] up to rounding.
+    // Overflowed parameters (t_last not below the limit, or not a number) walk on kFar with no
+    // increment: the axis then steps after every axis with a finite boundary, and the walk
+    // still ends after |di| + |dj| + |dk| steps.
+    const double t_last = remaining[axis] == 1 ? t_max[axis] : t_max[axis] + (remaining[axis] - 1) * t_delta[axis];
+    if (!(t_last < kLimit)) {
+      next[axis] = kFar;
       continue;
     }
+    next[axis] = t_max[axis] <= 0.0 ? 0 : static_cast<std::int64_t>(t_max[axis] * kUnitsPerSegment);
+    if (remaining[axis] > 1) increment[axis] = static_cast<std::int64_t>(t_delta[axis] * kUnitsPerSegment);
+  }
+  std::int64_t tx = next[0], ty = next[1], tz = next[2];
+  const std::int64_t dx = increment[0], dy = increment[1], dz = increment[2];
+  int rx = remaining[0], ry = remaining[1], rz = remaining[2];
+  for (; steps_left > 0; --steps_left) {
+    // Step along the axis whose next boundary comes first (the lowest axis on a tie). An axis
+    // with no boundary left is at kNeverI, above every eligible one.
+    const std::int64_t first = std::min(tx, std::min(ty, tz));
     const bool take_x = tx == first;
     const bool take_y = !take_x && ty == first;
     const bool take_z = !take_x && !take_y;
