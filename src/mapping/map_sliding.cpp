@@ -72,8 +72,9 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   forEachInSlab(entering, [&](const Vec3i&, std::uint32_t slot) {
     // Sliding runs before any update of the frame, when the settled cells are the clamped ones.
     if (cells_[slot].log_odds == model_.clampMin()) {
-      --saturated_cells_[window_.brickOfSlot(slot)];
-      --settled_cells_[window_.brickOfSlot(slot)];
+      const std::uint32_t brick = window_.brickOfSlot(slot);
+      --saturated_cells_[brick];
+      --settled_cells_[brick];
     }
     cells_[slot] = Cell{};
     inflation_.resetEntering(slot);

@@ -31,68 +31,56 @@ inline Vec3 cellCenterOf(const Vec3i& idx, double resolution) {
 /// number of cells visited. Both ends must be finite.
 template <typename Visitor>
 int traverseSegment(const Vec3& a, const Vec3& b, double resolution, Visitor&& visit) {
-  constexpr double kNever = std::numeric_limits<double>::infinity();
   Vec3i cell = cellIndexOf(a, resolution);
   const Vec3i last = cellIndexOf(b, resolution);
   const Vec3 d = b - a;
-  // Per axis: the cells still to cross towards b's cell, the direction of the steps, and the
-  // ray parameter of the next boundary. Only axes with cells left to cross are eligible (their
-  // t_max is kNever otherwise), which keeps the walk inside the segment's box despite rounding
-  // and bounds it at |di| + |dj| + |dk| steps.
+  // The walk runs on the boundary parameters in fixed point (units of 2^-54 of the segment):
+  // integer comparisons and selects compile to conditional moves, where doubles would branch on
+  // every step (the step axis of a slanted ray is unpredictable), and integer sums accumulate no
+  // rounding. The visits are those of the same walk in doubles except where two boundaries are
+  // crossed within 2^-54 of the segment of each other (a corner), whose order is then the lowest
+  // axis first.
+  constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+  constexpr double kUnitsPerSegment = static_cast<double>(std::int64_t{1} << 54);
+  constexpr double kLimit = 256.0;  // parameters below it fit 2^62 units, their sums too
+  constexpr std::int64_t kFar = std::int64_t{1} << 62;
+  // Per axis: the cells still to cross towards b's cell, the direction of the steps, the
+  // parameter of the next boundary and the increment to the one after. Only axes with cells left
+  // to cross are eligible (their next boundary is kNever otherwise), which keeps the walk inside
+  // the segment's box despite rounding and bounds it at |di| + |dj| + |dk| steps.
   int remaining[3], step[3];
-  double t_max[3], t_delta[3];
+  std::int64_t next[3], increment[3];
   int steps_left = 0;
   for (int axis = 0; axis < 3; ++axis) {
     remaining[axis] = std::abs(last[axis] - cell[axis]);
     step[axis] = last[axis] > cell[axis] ? 1 : -1;
     steps_left += remaining[axis];
-    if (remaining[axis] == 0) {
-      // (d == 0 along an axis always lands here: both ends are in the same slab.)
-      t_delta[axis] = kNever;
-      t_max[axis] = kNever;
-    } else if (d[axis] > 0.0) {
-      t_delta[axis] = resolution / d[axis];
-      t_max[axis] = ((cell[axis] + 1) * resolution - a[axis]) / d[axis];
-    } else {
-      t_delta[axis] = -resolution / d[axis];
-      t_max[axis] = (cell[axis] * resolution - a[axis]) / d[axis];
-    }
-  }
-  int visited = 1;
-  if (!visit(static_cast<const Vec3i&>(cell))) return visited;
-  // The walk itself runs on the boundary parameters in fixed point (units of 2^-54 of the
-  // segment): integer comparisons and selects compile to conditional moves, where doubles would
-  // branch on every step (the step axis of a slanted ray is unpredictable), and integer sums
-  // accumulate no rounding. The visits are those of the same walk in doubles except where two
-  // boundaries are crossed within 2^-54 of the segment of each other (a corner), whose order is
-  // then the lowest axis first.
-  constexpr std::int64_t kNeverI = std::numeric_limits<std::int64_t>::max();
-  constexpr double kUnitsPerSegment = static_cast<double>(std::int64_t{1} << 54);
-  constexpr double kLimit = 256.0;  // parameters below it fit 2^62 units, their sums too
-  constexpr std::int64_t kFar = std::int64_t{1} << 62;
-  std::int64_t next[3], increment[3];
-  for (int axis = 0; axis < 3; ++axis) {
-    next[axis] = kNeverI;
+    next[axis] = kNever;
     increment[axis] = 0;
+    // (d == 0 along an axis always has no cell left: both ends are in the same slab.)
     if (remaining[axis] == 0) continue;
-    // Every parameter the axis reaches lies in [t_max, t_last], within [0, 1] up to rounding.
+    const double t_delta = (d[axis] > 0.0 ? resolution : -resolution) / d[axis];
+    const double t_first = ((d[axis] > 0.0 ? cell[axis] + 1 : cell[axis]) * resolution - a[axis]) / d[axis];
+    // Every parameter the axis reaches lies in [t_first, t_last], within [0, 1] up to rounding.
     // Overflowed parameters (t_last not below the limit, or not a number) walk on kFar with no
     // increment: the axis then steps after every axis with a finite boundary, and the walk
     // still ends after |di| + |dj| + |dk| steps.
-    const double t_last = remaining[axis] == 1 ? t_max[axis] : t_max[axis] + (remaining[axis] - 1) * t_delta[axis];
+    const double t_last = remaining[axis] == 1 ? t_first : t_first + (remaining[axis] - 1) * t_delta;
     if (!(t_last < kLimit)) {
       next[axis] = kFar;
       continue;
     }
-    next[axis] = t_max[axis] <= 0.0 ? 0 : static_cast<std::int64_t>(t_max[axis] * kUnitsPerSegment);
-    if (remaining[axis] > 1) increment[axis] = static_cast<std::int64_t>(t_delta[axis] * kUnitsPerSegment);
+    next[axis] = t_first <= 0.0 ? 0 : static_cast<std::int64_t>(t_first * kUnitsPerSegment);
+    if (remaining[axis] > 1) increment[axis] = static_cast<std::int64_t>(t_delta * kUnitsPerSegment);
   }
+  int visited = 1;
+  if (!visit(static_cast<const Vec3i&>(cell))) return visited;
   std::int64_t tx = next[0], ty = next[1], tz = next[2];
   const std::int64_t dx = increment[0], dy = increment[1], dz = increment[2];
   int rx = remaining[0], ry = remaining[1], rz = remaining[2];
   for (; steps_left > 0; --steps_left) {
     // Step along the axis whose next boundary comes first (the lowest axis on a tie). An axis
-    // with no boundary left is at kNeverI, above every eligible one.
+    // with no boundary left is at kNever, above every eligible one.
     const std::int64_t first = std::min(tx, std::min(ty, tz));
     const bool take_x = tx == first;
     const bool take_y = !take_x && ty == first;
@@ -103,9 +91,9 @@ int traverseSegment(const Vec3& a, const Vec3& b, double resolution, Visitor&& v
     rx -= take_x;
     ry -= take_y;
     rz -= take_z;
-    tx = take_x ? (rx > 0 ? tx + dx : kNeverI) : tx;
-    ty = take_y ? (ry > 0 ? ty + dy : kNeverI) : ty;
-    tz = take_z ? (rz > 0 ? tz + dz : kNeverI) : tz;
+    tx = take_x ? (rx > 0 ? tx + dx : kNever) : tx;
+    ty = take_y ? (ry > 0 ? ty + dy : kNever) : ty;
+    tz = take_z ? (rz > 0 ? tz + dz : kNever) : tz;
     ++visited;
     if (!visit(static_cast<const Vec3i&>(cell))) break;
   }
