@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "prefetch.hpp"
+
 namespace slopenav::mapping {
 
 InflationCounters::InflationCounters(const MapConfig& config, const RingWindow& window)
@@ -62,18 +64,12 @@ void InflationCounters::addInWindow(const RingWindow& window, HugePageVector<std
 }
 
 void InflationCounters::prefetch(std::uint32_t slot, Occupancy from, Occupancy to) const {
-#if defined(__GNUC__)
   if (from == Occupancy::Occupied || to == Occupancy::Occupied) {
-    for (const std::int32_t off : occupied_offsets_.rowStarts()) __builtin_prefetch(n_occ_.data() + kPadding + slot + off, 1);
+    for (const std::int32_t off : occupied_offsets_.rowStarts()) prefetchForWrite(n_occ_.data() + kPadding + slot + off);
   }
   if (unknown_inflation_ && (from == Occupancy::Unknown || to == Occupancy::Unknown)) {
-    for (const std::int32_t off : unknown_offsets_.rowStarts()) __builtin_prefetch(n_unk_.data() + kPadding + slot + off, 1);
+    for (const std::int32_t off : unknown_offsets_.rowStarts()) prefetchForWrite(n_unk_.data() + kPadding + slot + off);
   }
-#else
-  (void)slot;
-  (void)from;
-  (void)to;
-#endif
 }
 
 void InflationCounters::apply(const RingWindow& window, const Vec3i& idx, std::uint32_t slot, Occupancy from,
@@ -95,6 +91,11 @@ void InflationCounters::forgetDeparting(const RingWindow& window, const Vec3i& i
 void InflationCounters::resetEntering(std::uint32_t slot) {
   n_occ_[kPadding + slot] = 0;
   if (unknown_inflation_) n_unk_[kPadding + slot] = static_cast<std::uint16_t>(unknown_offsets_.size());
+}
+
+void InflationCounters::prefetchEntering(std::uint32_t slot) const {
+  prefetchForWrite(n_occ_.data() + kPadding + slot);
+  if (unknown_inflation_) prefetchForWrite(n_unk_.data() + kPadding + slot);
 }
 
 void InflationCounters::addToEnteringSlab(const RingWindow& window, const Vec3i& idx, Occupancy state, int axis,

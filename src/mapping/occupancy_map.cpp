@@ -7,6 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "prefetch.hpp"
 #include "segment_clip.hpp"
 #include "slopenav/common/stopwatch.hpp"
 #include "slopenav/common/voxel_traversal.hpp"
@@ -15,16 +16,6 @@
 namespace slopenav::mapping {
 
 namespace {
-
-// A hint that a cell will soon be written; no effect on results.
-template <typename T>
-void prefetchForWrite(const T* p) {
-#if defined(__GNUC__)
-  __builtin_prefetch(p, 1);
-#else
-  (void)p;
-#endif
-}
 
 const MapConfig& validated(const MapConfig& config) {
   if (auto v = config.check()) throw std::invalid_argument("map configuration: " + v->key + ": " + v->what);

@@ -47,6 +47,8 @@ class InflationCounters {
                        int interior_sign);
   /// The counters of a cell entering the window (Unknown), before its known neighbours are added.
   void resetEntering(std::uint32_t slot);
+  /// Hints that resetEntering(slot) will soon run (no effect on results).
+  void prefetchEntering(std::uint32_t slot) const;
   /// Adds what the known cell `idx` (state `state`) contributes to the cells of the entering
   /// slab at world coordinate `slab_coordinate` along `axis`.
   void addToEnteringSlab(const RingWindow& window, const Vec3i& idx, Occupancy state, int axis, int slab_coordinate);
