@@ -10,8 +10,8 @@
 #include "prefetch.hpp"
 #include "segment_clip.hpp"
 #include "slopenav/common/stopwatch.hpp"
+#include "slopenav/common/trajectory_cursor.hpp"
 #include "slopenav/common/voxel_traversal.hpp"
-#include "trajectory_cursor.hpp"
 
 namespace slopenav::mapping {
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "slopenav/common/rng.hpp"
+#include "slopenav/common/trajectory_cursor.hpp"
 
 namespace slopenav::world {
 
@@ -37,17 +38,16 @@ double sinOfSmall(double x) {
 class SensorPoseAlongTrajectory {
  public:
   SensorPoseAlongTrajectory(const std::vector<StampedPose>& trajectory, const Pose& body_from_sensor)
-      : samples_(trajectory), body_from_sensor_(body_from_sensor) {
-    if (samples_.empty()) throw std::invalid_argument("Mid360Sensor::capture: the body trajectory is empty");
-  }
+      : samples_(nonEmpty(trajectory)), cursor_(samples_), body_from_sensor_(body_from_sensor) {}
 
   Pose operator()(TimeNs t) {
-    if (t <= samples_.front().stamp) return samples_.front().pose.compose(body_from_sensor_);
-    if (t >= samples_.back().stamp) return samples_.back().pose.compose(body_from_sensor_);
-    if (!interval_ready_ || t < samples_[before_].stamp || t >= samples_[before_ + 1].stamp) enterIntervalOf(t);
-    const StampedPose& a = samples_[before_];
-    const StampedPose& b = samples_[before_ + 1];
-    const double s = static_cast<double>(t - a.stamp) / static_cast<double>(b.stamp - a.stamp);
+    const long segment = cursor_.seek(t);
+    if (segment < 0) return samples_.front().pose.compose(body_from_sensor_);
+    if (segment >= static_cast<long>(samples_.size()) - 1) return samples_.back().pose.compose(body_from_sensor_);
+    if (segment != slerp_segment_) setUpSlerp(segment);
+    const StampedPose& a = samples_[static_cast<std::size_t>(segment)];
+    const StampedPose& b = samples_[static_cast<std::size_t>(segment) + 1];
+    const double s = cursor_.fractionOf(t);
     double scale_a = 1.0 - s, scale_b = s;
     if (theta_ > 0.0) {
       const double x_a = (1.0 - s) * theta_, x_b = s * theta_;
@@ -60,14 +60,16 @@ class SensorPoseAlongTrajectory {
   }
 
  private:
-  // The interval [before_, before_ + 1] with stamps around t (as poseAt's upper_bound picks it),
-  // and the slerp's constants there, as Eigen's QuaternionBase::slerp computes them.
-  void enterIntervalOf(TimeNs t) {
-    const auto after = std::upper_bound(samples_.begin(), samples_.end(), t,
-                                        [](TimeNs time, const StampedPose& sample) { return time < sample.stamp; });
-    before_ = static_cast<std::size_t>(after - samples_.begin()) - 1;
-    const Quat& qa = samples_[before_].pose.orientation;
-    const Quat& qb = samples_[before_ + 1].pose.orientation;
+  static const std::vector<StampedPose>& nonEmpty(const std::vector<StampedPose>& trajectory) {
+    if (trajectory.empty()) throw std::invalid_argument("Mid360Sensor::capture: the body trajectory is empty");
+    return trajectory;
+  }
+
+  // The slerp's constants on the segment [segment, segment + 1], as Eigen's
+  // QuaternionBase::slerp computes them.
+  void setUpSlerp(long segment) {
+    const Quat& qa = samples_[static_cast<std::size_t>(segment)].pose.orientation;
+    const Quat& qb = samples_[static_cast<std::size_t>(segment) + 1].pose.orientation;
     const double d = qa.dot(qb);
     const double abs_d = std::abs(d);
     sign_b_ = d < 0.0 ? -1.0 : 1.0;
@@ -76,14 +78,14 @@ class SensorPoseAlongTrajectory {
       theta_ = std::acos(abs_d);
       inv_sin_theta_ = 1.0 / std::sin(theta_);
     }
-    interval_ready_ = true;
+    slerp_segment_ = segment;
   }
 
   const std::vector<StampedPose>& samples_;
+  TrajectoryCursor cursor_;
   Pose body_from_sensor_;
-  bool interval_ready_ = false;
-  std::size_t before_ = 0;
-  double theta_ = 0.0;  // 0: the two orientations are equal to rounding, interpolate linearly
+  long slerp_segment_ = -1;  // the segment the constants below belong to (-1: none yet)
+  double theta_ = 0.0;       // 0: the two orientations are equal to rounding, interpolate linearly
   double inv_sin_theta_ = 1.0;
   double sign_b_ = 1.0;
 };

@@ -6,7 +6,7 @@
 #include <set>
 #include <tuple>
 
-#include "../../src/mapping/trajectory_cursor.hpp"
+#include "slopenav/common/trajectory_cursor.hpp"
 #include "map_test_support.hpp"
 #include "slopenav/common/voxel_traversal.hpp"
 
