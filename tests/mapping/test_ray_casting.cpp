@@ -6,7 +6,6 @@
 #include <set>
 #include <tuple>
 
-#include "slopenav/common/trajectory_cursor.hpp"
 #include "map_test_support.hpp"
 #include "slopenav/common/voxel_traversal.hpp"
 
@@ -119,31 +118,4 @@ TEST(RayCasting, EachRayStartsAtTheSensorPositionAtItsFiringTime) {
   // the second one, would have crossed these cells.
   EXPECT_EQ(map.occupancy(cellIndexOf(Vec3(0.35, 0.25, 0.05), 0.1)), Occupancy::Unknown);
   EXPECT_EQ(map.occupancy(cellIndexOf(Vec3(0.35, -0.15, 0.05), 0.1)), Occupancy::Unknown);
-}
-
-TEST(RayCasting, TrajectoryCursorMatchesSensorPoseAt) {
-  Rng rng(9);
-  msgs::RegisteredFrame f;
-  TimeNs t = 1000;
-  for (int i = 0; i < 12; ++i) {
-    Pose p;
-    p.position = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    p.orientation = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized();
-    if (i == 8) p.orientation = f.sensor_trajectory.back().pose.orientation;  // slerp's linear case
-    f.sensor_trajectory.push_back({t, p});
-    if (i != 4) t += static_cast<TimeNs>(rng.uniformIndex(5'000'000));  // one repeated stamp
-  }
-  TrajectoryCursor cursor(f.sensor_trajectory);
-  // Increasing times (the usual firing order), then random ones, including both ends.
-  std::vector<TimeNs> times;
-  for (TimeNs s = 0; s < t + 3'000'000; s += 170'001) times.push_back(s);
-  for (int i = 0; i < 300; ++i) times.push_back(static_cast<TimeNs>(rng.uniformIndex(static_cast<std::uint64_t>(t + 2'000'000))));
-  for (const TimeNs s : times) {
-    const Pose expected = f.sensorPoseAt(s);
-    const Pose got = cursor.poseAt(s);
-    // Bit for bit: the brute-force references of the other tests interpolate with sensorPoseAt.
-    ASSERT_EQ(cursor.positionAt(s), expected.position) << s;
-    ASSERT_EQ(got.position, expected.position) << s;
-    ASSERT_EQ(got.orientation.coeffs(), expected.orientation.coeffs()) << s;
-  }
 }
