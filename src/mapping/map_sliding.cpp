@@ -54,7 +54,8 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
     const int outer_end = o[outer] + window_.size()[outer];
     for (idx[outer] = o[outer]; idx[outer] < outer_end; ++idx[outer]) {
       for (idx[inner] = o[inner]; idx[inner] < inner_end; ++idx[inner]) {
-        // Slots wrap onto the slab near its rows' ends: a hint for a cell already visited.
+        // Near a row's end `next` wraps onto a slot of the slab already visited: a wasted
+        // hint, never a wrong one.
         Vec3i next = idx;
         next[inner] += kAhead;
         ahead(window_.slotOf(next));
