@@ -30,6 +30,7 @@ struct BenchSimOptions {
 };
 
 constexpr double kRealSensorPointsPerSecond = 200'000.0;  // the Livox Mid-360
+constexpr double kTargetRealtimeFactor = 20.0;             // one core: campaigns of many flights stay cheap
 
 /// The body flying the route at constant speed, facing along it.
 class RouteFlight {
@@ -170,6 +171,11 @@ void runBenchSim(const BenchSimOptions& o) {
   result["coverage_0_5s"] = patternCoverage(pattern, 0.5);
   result["coverage_1s"] = patternCoverage(pattern, 1.0);
   result["realtime_factor"] = realtimeFactor(o);
+  // What ray casting alone allows: the real-time factor of a simulator that did nothing but cast
+  // its sensor's beams (the same rays, batch API). No simulator of this scene can run faster.
+  result["realtime_factor_ceiling_raycast_only"] =
+      static_cast<double>(rays.size()) / (best_batch_ms * 1e-3) / pattern.config().points_per_second;
+  result["target_realtime_factor"] = kTargetRealtimeFactor;
   result["load_average_after"] = loadAverage();
   std::cout << (o.json ? result.dump() : result.dump(2)) << std::endl;
 }

@@ -28,5 +28,5 @@ check lio ate_rmse_m,drift_percent,scan_ms_median,scan_ms_p99,odom_rate_hz,kdtre
   "$slopenav" bench lio --json --max-flight-s 3 --skip-static --kdtree-rounds 30 --kdtree-repetitions 1
 check map speedup_vs_octomap,update_ms_median,update_ms_p99 -- \
   "$slopenav" bench map --json --duration 1
-check sim realtime_factor,raycast_rays_per_s,lidar_points_per_s,coverage_1s -- \
+check sim realtime_factor,realtime_factor_ceiling_raycast_only,raycast_rays_per_s,lidar_points_per_s,coverage_1s -- \
   "$slopenav" bench sim --json --seconds 0.1 --repeats 1
