@@ -49,9 +49,11 @@ SinCos sinCosOfTurns(double turns) {
   const double d = (scaled - static_cast<double>(nearest)) * (2.0 * kPi / kTableSize);
   const auto index = static_cast<std::size_t>(nearest & (kTableSize - 1));
   const SinCos& a = table.entries[index];
+  // Horner forms with constant coefficients: the compiler keeps a division by a constant as a
+  // division (exact rounding), and three chained divisions were a third of this function's time.
   const double d2 = d * d;
-  const double sin_d = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0));
-  const double cos_d = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0);
+  const double sin_d = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0)));
+  const double cos_d = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0));
   return {a.sin * cos_d + a.cos * sin_d, a.cos * cos_d - a.sin * sin_d};
 }
 
