@@ -26,6 +26,9 @@ rays:
   sanity_distance: 1000.0     # farther points are absurd: skipped and counted, m; >= range_max
 
 inflation:
+  # A flight (fly, experiments, campaign, bench plan) sets both radii from its scenario:
+  # r_occ = avoidance_distance_m, r_unk = unknown_inflation_m if the scenario gives it, else the
+  # same as r_occ. The values here apply where nothing sets them (bench map, a map of your own).
   r_occ: 0.3                  # occupied inflation radius = avoidance distance (drone size), m; [0, 24 cells]
   r_unk: 0.3                  # unknown inflation radius, m; [0, 24 cells]
   unknown_inflation: true     # the paper's Unknown Grid Cells Inflation (false: occupied only)

@@ -86,7 +86,7 @@ nlohmann::json benchOnSimulator(const BenchPlanOptions& o, const std::filesystem
   const sim::Scenario scenario = sim::Scenario::load(sim::resolveScenario(o.scenario, config_dir));
   const sim::SimulatorConfig sim_config = sim::SimulatorConfig::load(config_dir);
   nav::NavConfig nav_config = nav::NavConfig::load(config_dir);
-  nav_config.setAvoidanceDistance(scenario.avoidance_distance_m);
+  nav_config.setInflationRadii(scenario.avoidance_distance_m, scenario.unknown_inflation_m);
   FrontendTimer frontend(nav_config.planner, o.repetitions);
   QpRecording qps;
   PlanProbe probe(nav_config, frontend, qps);

@@ -40,7 +40,7 @@ FlightResult flyScenario(const sim::Scenario& scenario, const sim::SimulatorConf
                          const FlightOptions& options, const std::filesystem::path& out,
                          const ProgressCallback& progress) {
   const double d0 = options.avoidance_distance.value_or(scenario.avoidance_distance_m);
-  nav_config.setAvoidanceDistance(d0);
+  nav_config.setInflationRadii(d0, scenario.unknown_inflation_m);
   nav_config.settings.ground_truth_odometry = options.ground_truth_odometry;
   nav_config.settings.inject_latency = options.inject_latency;
 
@@ -49,6 +49,7 @@ FlightResult flyScenario(const sim::Scenario& scenario, const sim::SimulatorConf
   SummaryContext context;
   context.odometry_source = options.ground_truth_odometry ? "ground_truth" : "lio";
   context.avoidance_distance_m = d0;
+  context.unknown_inflation_m = nav_config.map.inflation.r_unk;
   context.stack = &ours.stack();
   FlightResult result = fly(sim, ours, options, context, nav_config.planner.joystick, out, progress);
   if (!out.empty()) {

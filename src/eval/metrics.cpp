@@ -105,6 +105,7 @@ nlohmann::json summaryOf(const FlightRecord& record, const SummaryContext& conte
       {"seed", context.seed},
       {"odometry_source", context.odometry_source},
       {"avoidance_distance_m", context.avoidance_distance_m},
+      {"unknown_inflation_m", finiteOrNull(context.unknown_inflation_m)},
       {"drone_size_m", context.drone_size_m},
       {"collisions", {{"count", record.contacts.size()}, {"events", collisions}}},
       {"min_clearance_m", finiteOrNull(record.min_clearance)},

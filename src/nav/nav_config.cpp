@@ -27,12 +27,13 @@ NavConfig NavConfig::load(const std::filesystem::path& dir) {
   return c;
 }
 
-void NavConfig::setAvoidanceDistance(double d0) {
+void NavConfig::setInflationRadii(double d0, std::optional<double> r_unk) {
   mapping::MapConfig candidate = map;
   candidate.inflation.r_occ = d0;
-  candidate.inflation.r_unk = d0;
+  candidate.inflation.r_unk = r_unk.value_or(d0);
   if (const auto violation = candidate.check()) {
-    throw ConfigError(fmt::format("avoidance distance {} m: map.yaml key '{}': {}", d0, violation->key, violation->what));
+    throw ConfigError(fmt::format("inflation radii r_occ = {} m, r_unk = {} m: map.yaml key '{}': {}", d0,
+                                  candidate.inflation.r_unk, violation->key, violation->what));
   }
   map = candidate;
 }

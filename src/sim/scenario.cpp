@@ -15,6 +15,11 @@ Scenario Scenario::load(const std::filesystem::path& file) {
   root.read("description", s.description);
   root.read("duration_s", s.duration_s, Range{0.0, 3600.0, true, false});
   root.read("avoidance_distance_m", s.avoidance_distance_m, Range{0.0, 5.0, true, false});
+  if (root.has("unknown_inflation_m")) {
+    double r_unk = 0.0;
+    root.read("unknown_inflation_m", r_unk, Range::closed(0.0, 5.0));
+    s.unknown_inflation_m = r_unk;
+  }
   s.world = world::readScenarioWorld(root);
   root.read("targets", s.targets, Range::closed(-1e4, 1e4));
   root.require("pilot");

@@ -43,6 +43,22 @@ TEST(Scenario, AnUnknownKeyAnywhereIsAnError) {
   EXPECT_THROW(fixture::scenarioFromText("sim_test_bad", typo), ConfigError);
 }
 
+TEST(Scenario, TheUnknownInflationRadiusIsOptionalAndChecked) {
+  const std::string base = fixture::kRopeScenario;
+  EXPECT_FALSE(fixture::scenarioFromText("sim_test_ok", base).unknown_inflation_m.has_value());
+  const Scenario given = fixture::scenarioFromText("sim_test_ok", base + "unknown_inflation_m: 0.5\n");
+  ASSERT_TRUE(given.unknown_inflation_m.has_value());
+  EXPECT_DOUBLE_EQ(*given.unknown_inflation_m, 0.5);
+  for (const char* bad : {"unknown_inflation_m: -0.1\n", "unknown_inflation_m: 5.1\n", "unknown_inflation_m: wide\n"}) {
+    try {
+      fixture::scenarioFromText("sim_test_bad", base + bad);
+      FAIL() << "accepted " << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("unknown_inflation_m"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Scenario, ResolvesNamesAndPathsAndListsKnownNames) {
   EXPECT_EQ(resolveScenario("narrow", fixture::configDir()).filename(), "narrow.yaml");
   const auto file = fixture::configDir() / "scenarios" / "dynamic.yaml";

@@ -1,6 +1,8 @@
 #pragma once
 // Truth-side metrics of a flight, and its summary.json.
 
+#include <limits>
+
 #include <nlohmann/json.hpp>
 
 #include "slopenav/eval/flight_record.hpp"
@@ -46,6 +48,8 @@ struct SummaryContext {
   std::uint64_t seed = 0;
   std::string odometry_source = "lio";
   double avoidance_distance_m = 0.0;
+  /// The map's unknown inflation radius; not a number where there is no map (the baseline).
+  double unknown_inflation_m = std::numeric_limits<double>::quiet_NaN();
   double drone_size_m = 0.0;
   double series_period_s = 0.1;
   const nav::NavigationStack* stack = nullptr;  ///< ours: fallbacks and compute times

@@ -4,6 +4,7 @@
 // lidar.yaml, which the mapping module needs to recover the beams that returned nothing).
 
 #include <filesystem>
+#include <optional>
 
 #include "slopenav/control/mpc_controller.hpp"
 #include "slopenav/lio/lio_config.hpp"
@@ -43,8 +44,10 @@ struct NavConfig {
   static NavConfig load(const std::filesystem::path& config_dir);
 
   /// The user-defined obstacle avoidance distance d_0 is the occupied inflation radius r_occ;
-  /// the unknown inflation radius follows it. Throws ConfigError if the map rejects it.
-  void setAvoidanceDistance(double d0);
+  /// the unknown inflation radius r_unk is r_unk when given, else d_0 (a flight sets both, so
+  /// map.yaml's radii apply only where no flight sets them, as in `bench map`). Throws
+  /// ConfigError if the map rejects them.
+  void setInflationRadii(double d0, std::optional<double> r_unk = std::nullopt);
 };
 
 }  // namespace slopenav::nav

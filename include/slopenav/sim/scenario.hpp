@@ -5,6 +5,7 @@
 // script to the vehicle module) and any key nobody reads is an error.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct Scenario {
   double duration_s = 120.0;
   /// The user-defined obstacle avoidance distance d_0 (= r_occ) this scenario flies with.
   double avoidance_distance_m = 0.3;
+  /// The unknown inflation radius r_unk it flies with; absent: r_unk = d_0 (an Unknown cell may
+  /// hide an obstacle, so by default it gets the same clearance).
+  std::optional<double> unknown_inflation_m;
   world::ScenarioWorldSpec world;  ///< seed, world spec, actors, start, route
   std::vector<Vec3> targets;       ///< inspection targets, world frame
   vehicle::PilotScript pilot;
