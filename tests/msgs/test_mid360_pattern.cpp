@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <set>
 #include <vector>
 
@@ -91,4 +92,20 @@ TEST(Mid360Pattern, ConfigRejectsABandNarrowerThanTheFan) {
   const auto node = ConfigNode::fromString("elevation_min_deg: 0\nelevation_max_deg: 5\nline_spacing_deg: 2\n",
                                            "lidar.yaml");
   EXPECT_THROW(msgs::Mid360PatternConfig::fromYaml(node), ConfigError);
+}
+
+TEST(Mid360Pattern, TheCodeDefaultsAreThoseOfLidarYaml) {
+  // The simulator and the navigation stack read lidar.yaml; tests and synthetic benchmarks use
+  // the defaults. Two patterns differing in the nod rate by 2.2e-4 Hz already disagree by a degree
+  // of elevation after 45 s, so the two must be the same numbers.
+  const auto file = msgs::Mid360PatternConfig::fromYaml(
+      ConfigNode::loadFile(std::filesystem::path(SLOPENAV_CONFIG_DIR) / "lidar.yaml").child("pattern"));
+  const msgs::Mid360PatternConfig defaults;
+  EXPECT_EQ(file.lines, defaults.lines);
+  EXPECT_EQ(file.points_per_second, defaults.points_per_second);
+  EXPECT_EQ(file.spin_rate_hz, defaults.spin_rate_hz);
+  EXPECT_EQ(file.nod_rate_hz, defaults.nod_rate_hz);
+  EXPECT_EQ(file.elevation_min, defaults.elevation_min);
+  EXPECT_EQ(file.elevation_max, defaults.elevation_max);
+  EXPECT_EQ(file.line_spacing, defaults.line_spacing);
 }

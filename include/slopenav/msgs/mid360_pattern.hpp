@@ -23,7 +23,7 @@ struct Mid360PatternConfig {
   int lines = 4;
   double points_per_second = 200'000.0;
   double spin_rate_hz = 170.0;
-  double nod_rate_hz = 170.0 * 3.381966;  ///< irrational multiple of the spin rate
+  double nod_rate_hz = 574.934;  ///< about 3.381966 x the spin rate, an irrational ratio
   double elevation_min = degToRad(-7.0);
   double elevation_max = degToRad(52.0);
   double line_spacing = degToRad(2.4);  ///< elevation between adjacent lines
