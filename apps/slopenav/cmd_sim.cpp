@@ -38,7 +38,7 @@ void runSim(const SimOptions& o, const GlobalOptions& g) {
   world::writePly(sim.world(), o.out / "world.ply");
 
   TumWriter truth(o.out / "trajectory_truth.tum");
-  sim::ImuLogWriter imu(o.out / "imu.csv");
+  sim::ImuLogWriter imu(o.out / "imu.csv", config.vehicle.imu.output_in_g);
   sim::LidarLogWriter lidar(o.out / "lidar.bin");
   std::ofstream joystick(o.out / "joystick.csv");
   joystick << "stamp_ns,forward,left,up,yaw,mode,gain_level,gimbal_pitch\n";
@@ -74,7 +74,8 @@ void runSim(const SimOptions& o, const GlobalOptions& g) {
       {"scenario", scenario.name},      {"seed", seed},
       {"mode", "unassisted (no obstacle avoidance)"},
       {"duration_s", toSeconds(sim.now())}, {"lidar_frames", frames},
-      {"imu_samples", imu_samples},     {"contacts", contacts},
+      {"imu_samples", imu_samples},     {"imu_acceleration_unit", config.vehicle.imu.output_in_g ? "g" : "m/s^2"},
+      {"contacts", contacts},
       {"battery_percent", 100.0 * sim.battery().stateOfCharge()},
       {"files", {"trajectory_truth.tum", "imu.csv", "lidar.bin", "joystick.csv", "world.ply"}}};
   std::ofstream(o.out / "summary.json") << summary.dump(2) << "\n";

@@ -102,8 +102,10 @@ std::optional<msgs::LidarFrame> LidarLogReader::next() {
   return frame;
 }
 
-ImuLogWriter::ImuLogWriter(const std::filesystem::path& file) : out_(openForWriting(file, std::ios::out)) {
-  out_ << "stamp_ns,gx,gy,gz,ax,ay,az\n";
+ImuLogWriter::ImuLogWriter(const std::filesystem::path& file, bool acceleration_in_g)
+    : out_(openForWriting(file, std::ios::out)) {
+  const char* unit = acceleration_in_g ? "g" : "m_s2";
+  out_ << fmt::format("stamp_ns,gx_rad_s,gy_rad_s,gz_rad_s,ax_{0},ay_{0},az_{0}\n", unit);
 }
 
 void ImuLogWriter::write(const msgs::ImuSample& s) {

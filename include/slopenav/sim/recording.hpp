@@ -7,7 +7,8 @@
 //            20 bytes: float32 x, y, z (m, sensor frame), uint32 offset_time_ns,
 //            uint8 reflectivity, uint8 tag, uint8 line, uint8 reserved (0)
 //   An invalid return is a record with x = y = z = 0.
-// imu.csv — one sample per line: stamp_ns,gx,gy,gz,ax,ay,az (rad/s; m/s^2 or g as configured).
+// imu.csv — one sample per line, the units in the column names:
+//   stamp_ns,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2 (ax_g, ay_g, az_g with imu.yaml's output_in_g).
 
 #include <cstdint>
 #include <filesystem>
@@ -43,7 +44,8 @@ class LidarLogReader {
 
 class ImuLogWriter {
  public:
-  explicit ImuLogWriter(const std::filesystem::path& file);
+  /// acceleration_in_g: the samples' specific force is in g (imu.yaml's output_in_g), not m/s^2.
+  ImuLogWriter(const std::filesystem::path& file, bool acceleration_in_g);
   void write(const msgs::ImuSample& sample);
 
  private:
