@@ -15,3 +15,9 @@ set_tests_properties(ReportRendersInChromium PROPERTIES TIMEOUT 600)
 add_test(NAME BenchCommandsPrintTheirFigures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.sh $<TARGET_FILE:slopenav> ${CMAKE_CURRENT_BINARY_DIR}/bench_check)
 set_tests_properties(BenchCommandsPrintTheirFigures PROPERTIES TIMEOUT 600)
+
+# Same seed, same bytes: every file `slopenav sim` writes, across two runs.
+add_test(NAME SimRecordingIsByteIdenticalForTheSameSeed
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sim_determinism.sh $<TARGET_FILE:slopenav>
+                 ${CMAKE_CURRENT_BINARY_DIR}/sim_determinism_check)
+set_tests_properties(SimRecordingIsByteIdenticalForTheSameSeed PROPERTIES TIMEOUT 300)
