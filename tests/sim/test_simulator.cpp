@@ -109,3 +109,30 @@ TEST(Simulator, FlyingIntoAThinRopeIsAContactWithTheRope) {
   EXPECT_LT(c.drone_position.x(), 3.0);
   EXPECT_NEAR(c.point.x(), 3.0, 0.02);
 }
+
+TEST(Simulator, StopOnCollisionEndsTheFlightAtTheFirstContactAndOtherwiseItFliesOn) {
+  std::string yaml = fixture::kRopeScenario;
+  yaml += "  segments:\n    - {start_s: 1, duration_s: 6, forward: 0.6, left: 0, up: 0, yaw: 0}\n";
+  const Scenario scenario = fixture::scenarioFromText("sim_rope_stop", yaml);
+  for (const bool stop : {true, false}) {
+    SCOPED_TRACE(stop ? "stop_on_collision" : "continue");
+    SimulatorConfig c = config();
+    c.settings.stop_on_collision = stop;
+    Simulator sim(scenario, c, 1);
+    sim::flyUnassisted(sim, fromSeconds(8.0), 100.0, {});
+    ASSERT_FALSE(sim.contacts().empty());
+    const TimeNs first_contact = sim.contacts().front().time;
+    if (stop) {
+      EXPECT_TRUE(sim.finished());
+      EXPECT_EQ(sim.contacts().size(), 1u);
+      // It ends at the contact check that found it.
+      EXPECT_LE(sim.now() - first_contact, periodOf(c.settings.contact_check_rate_hz));
+      const TimeNs ended = sim.now();
+      sim.step();
+      EXPECT_EQ(sim.now(), ended);  // a finished simulator no longer advances
+    } else {
+      EXPECT_FALSE(sim.finished());
+      EXPECT_EQ(sim.now(), fromSeconds(8.0));
+    }
+  }
+}
