@@ -81,7 +81,7 @@ void OccupancyMap::reset(const Vec3& center) {
   inflation_.resetAll();
 }
 
-FrameStats OccupancyMap::insertFrame(const msgs::RegisteredFrame& frame, const msgs::Mid360Pattern& pattern) {
+FrameStats OccupancyMap::insertFrame(const msgs::RegisteredFrame& frame, const msgs::BeamPattern& pattern) {
   const Stopwatch total;
   FrameStats stats;
   stats.stamp = frame.stamp;
@@ -291,7 +291,7 @@ void OccupancyMap::castValidPoints(const msgs::RegisteredFrame& frame, FrameStat
   castFreeRays(rays_, stats);
 }
 
-void OccupancyMap::castInvalidReturns(const msgs::RegisteredFrame& frame, const msgs::Mid360Pattern& pattern,
+void OccupancyMap::castInvalidReturns(const msgs::RegisteredFrame& frame, const msgs::BeamPattern& pattern,
                                       FrameStats& stats) {
   infinite_rays_.clear();
   const InfinitePointsConfig& ic = config_.infinite_points;
@@ -301,7 +301,7 @@ void OccupancyMap::castInvalidReturns(const msgs::RegisteredFrame& frame, const 
   }
   TrajectoryCursor cursor(frame.sensor_trajectory);
   for (const msgs::InvalidReturn& r : frame.invalid) {
-    if (r.line >= pattern.config().lines) {
+    if (r.line >= pattern.lines()) {
       ++stats.invalid_bad_line;
       continue;
     }

@@ -159,3 +159,39 @@ TEST(Enhancements, NetSeenFromCloseIsNotErasedByBlindPoints) {
   EXPECT_LT(countCells(unchecked, lo, hi, Occupancy::Occupied), cells / 10);
   EXPECT_GT(countCells(unchecked, behind_lo, behind_hi, Occupancy::Free), (behind_hi - behind_lo + Vec3i::Ones()).prod() / 2);
 }
+
+// A sensor of another make: two lines, one straight up, one horizontal and turning once a
+// second. The map recovers the beams of its invalid returns through the pattern it is given,
+// not through the Mid-360 model.
+class UpAndAroundPattern final : public msgs::BeamPattern {
+ public:
+  int lines() const override { return 2; }
+  Vec3 direction(TimeNs t, int line) const override {
+    if (line == 0) return Vec3::UnitZ();
+    const double a = 2.0 * kPi * toSeconds(t);
+    return {std::cos(a), std::sin(a), 0.0};
+  }
+};
+
+TEST(Enhancements, InvalidReturnsAreRecoveredThroughAnyBeamPattern) {
+  const UpAndAroundPattern pattern;
+  OccupancyMap map(MapConfig{});
+  const Vec3 sensor(0.05, 0.05, 0.05);
+  // A frame of a quarter of a second: at its end line 1 looks along +y. A return on a line the
+  // pattern does not have is counted, not used.
+  constexpr TimeNs kQuarter = 250'000'000;
+  msgs::RegisteredFrame frame;
+  frame.stamp = kQuarter;
+  frame.sensor_trajectory = {{0, poseAt(sensor)}, {kQuarter, poseAt(sensor)}};
+  frame.invalid = {{0, 0}, {kQuarter, 1}, {0, 2}};
+  const FrameStats stats = map.insertFrame(frame, pattern);
+  EXPECT_EQ(stats.infinite_points, 2u);
+  EXPECT_EQ(stats.invalid_bad_line, 1u);
+  // Free along both beams up to the ray length (or the window's top), Unknown beside them.
+  for (double s = 0.5; s < 5.5; s += 0.5) {
+    EXPECT_EQ(map.occupancy(map.indexOf(sensor + s * Vec3::UnitZ())), Occupancy::Free) << "up " << s;
+    EXPECT_EQ(map.occupancy(map.indexOf(sensor + s * Vec3::UnitY())), Occupancy::Free) << "along +y " << s;
+    EXPECT_EQ(map.occupancy(map.indexOf(sensor + s * Vec3::UnitX())), Occupancy::Unknown) << "along +x " << s;
+  }
+  EXPECT_EQ(map.occupancy(map.indexOf(sensor + 9.5 * Vec3::UnitY())), Occupancy::Free);
+}

@@ -26,7 +26,7 @@
 #include "slopenav/mapping/map_query.hpp"
 #include "slopenav/mapping/ring_window.hpp"
 #include "slopenav/mapping/inflation_counters.hpp"
-#include "slopenav/msgs/mid360_pattern.hpp"
+#include "slopenav/msgs/beam_pattern.hpp"
 #include "slopenav/msgs/registered_frame.hpp"
 
 namespace slopenav::mapping {
@@ -64,7 +64,7 @@ class OccupancyMap final : public MapQuery {
   std::size_t bytesPerCell() const { return sizeof(Cell) + inflation_.bytesPerCell(); }
 
   /// Fuses one registered frame; `pattern` recovers the beams of its invalid returns.
-  FrameStats insertFrame(const msgs::RegisteredFrame& frame, const msgs::Mid360Pattern& pattern);
+  FrameStats insertFrame(const msgs::RegisteredFrame& frame, const msgs::BeamPattern& pattern);
 
   /// Clears the map (every cell Unknown) and centres the window on `center`.
   void reset(const Vec3& center);
@@ -121,7 +121,7 @@ class OccupancyMap final : public MapQuery {
   // One frame (occupancy_map.cpp).
   void beginFrame();
   void castValidPoints(const msgs::RegisteredFrame& frame, FrameStats& stats);
-  void castInvalidReturns(const msgs::RegisteredFrame& frame, const msgs::Mid360Pattern& pattern, FrameStats& stats);
+  void castInvalidReturns(const msgs::RegisteredFrame& frame, const msgs::BeamPattern& pattern, FrameStats& stats);
   bool occupiedAlong(Vec3 a, Vec3 b) const;
   /// The first update of a cell in this frame (the caller checks the stamp).
   void update(Cell& cell, std::uint32_t slot, bool hit, FrameStats& stats);

@@ -47,7 +47,7 @@ class SharedMap {
 
   explicit SharedMap(const MapConfig& config = {}) : map_(config) {}
 
-  FrameStats insertFrame(const msgs::RegisteredFrame& frame, const msgs::Mid360Pattern& pattern) {
+  FrameStats insertFrame(const msgs::RegisteredFrame& frame, const msgs::BeamPattern& pattern) {
     const std::unique_lock lock = exclusive();
     return map_.insertFrame(frame, pattern);
   }

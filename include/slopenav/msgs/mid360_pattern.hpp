@@ -16,6 +16,7 @@
 #include "slopenav/common/config.hpp"
 #include "slopenav/common/time.hpp"
 #include "slopenav/common/types.hpp"
+#include "slopenav/msgs/beam_pattern.hpp"
 
 namespace slopenav::msgs {
 
@@ -32,7 +33,7 @@ struct Mid360PatternConfig {
   static Mid360PatternConfig fromYaml(const ConfigNode& node);
 };
 
-class Mid360Pattern {
+class Mid360Pattern final : public BeamPattern {
  public:
   explicit Mid360Pattern(const Mid360PatternConfig& config = {});
 
@@ -51,8 +52,9 @@ class Mid360Pattern {
   double azimuth(TimeNs t) const;
   /// Elevation above the sensor's xy plane of the beam of `line` fired at time t.
   double elevation(TimeNs t, int line) const;
+  int lines() const override { return config_.lines; }
   /// Unit direction, sensor frame, of the beam of `line` fired at time t.
-  Vec3 direction(TimeNs t, int line) const;
+  Vec3 direction(TimeNs t, int line) const override;
 
  private:
   Mid360PatternConfig config_;
