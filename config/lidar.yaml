@@ -6,7 +6,7 @@ pattern:
   lines: 4                     # laser lines
   points_per_second: 200000    # firings per second over all lines
   spin_rate_hz: 170.0          # head revolutions per second
-  nod_rate_hz: 574.934         # nodding of the line fan (irrational multiple of the spin)
+  nod_rate_hz: 574.93422       # nodding of the line fan (170 x 3.381966, about 5 minus the golden ratio)
   elevation_min_deg: -7.0
   elevation_max_deg: 52.0
   line_spacing_deg: 2.4        # elevation between adjacent lines

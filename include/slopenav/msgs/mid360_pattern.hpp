@@ -24,7 +24,7 @@ struct Mid360PatternConfig {
   int lines = 4;
   double points_per_second = 200'000.0;
   double spin_rate_hz = 170.0;
-  double nod_rate_hz = 574.934;  ///< about 3.381966 x the spin rate, an irrational ratio
+  double nod_rate_hz = 574.93422;  ///< 170 x 3.381966, about 5 minus the golden ratio: never repeats
   double elevation_min = degToRad(-7.0);
   double elevation_max = degToRad(52.0);
   double line_spacing = degToRad(2.4);  ///< elevation between adjacent lines
