@@ -101,6 +101,16 @@ std::optional<msgs::JoystickCommand> PilotEmulator::update(TimeNs t, const Pilot
   const double dt = toSeconds(period_);
   const double elapsed = toSeconds(t - start_time_);
 
+  // Compared in nanoseconds, so that a flip at a tick's time is in that tick's command whatever
+  // the rounding of seconds.
+  for (; next_switch_ < script_.switches.size(); ++next_switch_) {
+    const PilotSwitchEvent& flip = script_.switches[next_switch_];
+    if (fromSeconds(flip.at_s) > t - start_time_) break;
+    if (flip.mode) last_command_.mode = *flip.mode;
+    if (flip.gain_level) last_command_.gain_level = *flip.gain_level;
+    if (flip.gimbal) last_command_.gimbal_pitch = *flip.gimbal;
+  }
+
   const auto segment = std::find_if(script_.segments.begin(), script_.segments.end(),
                                     [&](const PilotSegment& s) { return s.contains(elapsed); });
   Vec4 wanted;

@@ -52,6 +52,30 @@ PilotSegment readSegment(const ConfigNode& node) {
   return s;
 }
 
+// The switch keys mean the same at the top level (positions at the start) and in a switch event
+// (a flip); a key that is absent leaves its switch empty. Each is read even when absent, so that
+// the message about a misspelt key lists it as allowed.
+PilotSwitchEvent readSwitchPositions(const ConfigNode& node) {
+  int gain_level = 0;
+  std::string mode;
+  double gimbal = 0.0;
+  node.read("gain_level", gain_level, 0, 2);
+  node.read("mode", mode, {"assisted", "manual"});
+  node.read("gimbal", gimbal, Range::closed(-1.0, 1.0));
+  PilotSwitchEvent e;
+  if (node.has("gain_level")) e.gain_level = gain_level;
+  if (node.has("mode")) e.mode = mode == "manual" ? msgs::FlightMode::Manual : msgs::FlightMode::Assisted;
+  if (node.has("gimbal")) e.gimbal = gimbal;
+  return e;
+}
+
+PilotSwitchEvent readSwitchEvent(const ConfigNode& node) {
+  node.require("at_s");
+  PilotSwitchEvent e = readSwitchPositions(node);
+  node.read("at_s", e.at_s, Range::closed(0.0, 1e6));
+  return e;
+}
+
 }  // namespace
 
 PilotScript PilotScript::fromYaml(const ConfigNode& node) {
@@ -61,11 +85,10 @@ PilotScript PilotScript::fromYaml(const ConfigNode& node) {
   node.read("full_stick_speed_mps", p.full_stick_speed_mps, Range{0.0, 30.0, true, false});
   node.read("full_stick_climb_mps", p.full_stick_climb_mps, Range{0.0, 10.0, true, false});
   node.readDegrees("full_stick_yaw_rate_deg_s", p.full_stick_yaw_rate, Range{0.0, 720.0, true, false});
-  node.read("gain_level", p.gain_level, 0, 2);
-  std::string mode = p.mode == msgs::FlightMode::Manual ? "manual" : "assisted";
-  node.read("mode", mode, {"assisted", "manual"});
-  p.mode = mode == "manual" ? msgs::FlightMode::Manual : msgs::FlightMode::Assisted;
-  node.read("gimbal", p.gimbal, Range::closed(-1.0, 1.0));
+  const PilotSwitchEvent at_start = readSwitchPositions(node);
+  p.gain_level = at_start.gain_level.value_or(p.gain_level);
+  p.mode = at_start.mode.value_or(p.mode);
+  p.gimbal = at_start.gimbal.value_or(p.gimbal);
   node.read("noise", p.noise, Range::closed(0.0, 1.0));
   node.read("noise_correlation_s", p.noise_correlation_s, Range{0.0, 60.0, true, false});
   node.read("jerk_rate_hz", p.jerk_rate_hz, Range::closed(0.0, 10.0));
@@ -90,6 +113,22 @@ PilotScript PilotScript::fromYaml(const ConfigNode& node) {
                                    fmt::format("overlaps the segment [{:g}, {:g}) s", before.start_s,
                                                before.start_s + before.duration_s));
     }
+  }
+
+  // Listed in time order, as a pilot's notes would be: a flip out of order is more likely a typo
+  // than intended, and two flips at one time would leave the positions ambiguous.
+  const std::vector<ConfigNode> switch_nodes = node.childList("switches");
+  for (std::size_t k = 0; k < switch_nodes.size(); ++k) {
+    const PilotSwitchEvent e = readSwitchEvent(switch_nodes[k]);
+    if (!e.mode && !e.gain_level && !e.gimbal) {
+      node.fail(fmt::format("switches[{}]", k),
+                "flips no switch: give one or more of mode, gain_level, gimbal");
+    }
+    if (k > 0 && e.at_s <= p.switches.back().at_s) {
+      switch_nodes[k].fail(
+          "at_s", fmt::format("must be later than the previous event's {:g} s", p.switches.back().at_s));
+    }
+    p.switches.push_back(e);
   }
   return p;
 }

@@ -228,6 +228,87 @@ TEST(PilotEmulator, DeterministicGivenTheSeed) {
   EXPECT_TRUE(differs);
 }
 
+TEST(PilotEmulator, SwitchEventsFlipFromTheirTimeOnAndLatch) {
+  PilotScript script;
+  script.noise = 0.1;  // the flips must not disturb the sticks, erratic input included
+  script.gain_level = 1;
+  script.gimbal = 0.25;
+  PilotSwitchEvent manual;
+  manual.at_s = 1.0;  // on a tick
+  manual.mode = msgs::FlightMode::Manual;
+  PilotSwitchEvent gain_and_gimbal;
+  gain_and_gimbal.at_s = 2.05;  // between ticks: from the next one
+  gain_and_gimbal.gain_level = 2;
+  gain_and_gimbal.gimbal = -0.5;
+  PilotSwitchEvent assisted;
+  assisted.at_s = 3.0;
+  assisted.mode = msgs::FlightMode::Assisted;
+  PilotScript switching = script;
+  switching.switches = {manual, gain_and_gimbal, assisted};
+
+  PilotEmulator plain(script, 4, fromSeconds(0.5)), pilot(switching, 4, fromSeconds(0.5));
+  for (TimeNs t = fromSeconds(0.5); t <= fromSeconds(6.0); t += fromSeconds(0.1)) {
+    const double elapsed = toSeconds(t) - 0.5;
+    SCOPED_TRACE(elapsed);
+    const auto a = plain.update(t, PilotObservation{}), b = pilot.update(t, PilotObservation{});
+    ASSERT_TRUE(a && b);
+    EXPECT_EQ(b->mode, elapsed >= 1.0 - 1e-9 && elapsed < 3.0 - 1e-9 ? msgs::FlightMode::Manual
+                                                                     : msgs::FlightMode::Assisted);
+    EXPECT_EQ(b->gain_level, elapsed > 2.05 ? 2 : 1);
+    EXPECT_EQ(b->gimbal_pitch, elapsed > 2.05 ? -0.5 : 0.25);
+    EXPECT_EQ(b->forward, a->forward);
+    EXPECT_EQ(b->left, a->left);
+    EXPECT_EQ(b->up, a->up);
+    EXPECT_EQ(b->yaw, a->yaw);
+  }
+}
+
+TEST(PilotEmulator, AScriptWithoutTheNewKeysSendsTheSameCommandsAsBefore) {
+  // Commands of this flight (route, noise and jerks, a stick segment, a push toward a point) as
+  // sent before the switch events existed: without the new keys, nothing changes.
+  PilotScript script = squareScript();
+  script.noise = 0.08;
+  script.jerk_rate_hz = 0.3;
+  PilotSegment sticks;
+  sticks.start_s = 4.0;
+  sticks.duration_s = 1.5;
+  sticks.forward = -0.6;
+  sticks.yaw = 0.4;
+  PilotSegment push;
+  push.start_s = 9.0;
+  push.duration_s = 2.0;
+  push.push_toward = Vec3(3, -8, 4);
+  push.strength = 0.7;
+  script.segments = {sticks, push};
+  const QuadrotorParams p;
+  const Flight f = fly(script, 2024, QuadrotorState::hovering(p, Vec3(0, 0, 2), 0.0), 14.0);
+  struct Sent {
+    std::size_t tick;
+    double forward, left, up, yaw;
+  };
+  // Printed with %.17g by the code before the change; ticks 47 and 100 are in the segments.
+  const Sent before[] = {
+      {0, 0.40402458487561943, 0.0027145197973952808, 0.01830090352248287, 0.0012646117689951929},
+      {35, 0.54145646441646011, 0.12496387388116593, -0.027949883249478745, 0.024420005485131499},
+      {47, -0.51022984322937659, 0.13908038651680701, -0.043187174580714319, 0.45746168369606943},
+      {80, 0.65355116848179795, -0.19272228584652165, 0.018276721530919273, -0.51350937698469035},
+      {100, -0.69893036861384361, 0.24494037303383948, 0.070419569308960761, 0.099292946714534591},
+      {139, 0.58693941572207653, 0.095084859106648878, -0.06199427949649039, 0.14900147678690936},
+  };
+  ASSERT_EQ(f.commands.size(), 140u);
+  for (const Sent& s : before) {
+    SCOPED_TRACE(s.tick);
+    const msgs::JoystickCommand& c = f.commands[s.tick];
+    EXPECT_DOUBLE_EQ(c.forward, s.forward);
+    EXPECT_DOUBLE_EQ(c.left, s.left);
+    EXPECT_DOUBLE_EQ(c.up, s.up);
+    EXPECT_DOUBLE_EQ(c.yaw, s.yaw);
+    EXPECT_EQ(c.mode, msgs::FlightMode::Assisted);
+    EXPECT_EQ(c.gain_level, 0);
+    EXPECT_EQ(c.gimbal_pitch, 0.0);
+  }
+}
+
 PilotScript parse(const std::string& yaml) {
   const ConfigNode root = ConfigNode::fromString(yaml, "scenarios/test.yaml");
   PilotScript s = PilotScript::fromYaml(root.child("pilot"));
@@ -290,6 +371,48 @@ TEST(PilotScript, ValidationErrors) {
   expectError("pilot: {segments: [{start_s: 1, duration_s: 0}]}", "duration_s");
   expectError("pilot: {segments: [{duration_s: 1}]}", "start_s");
   expectError("pilot: {segments: [{start_s: 5, duration_s: 3}, {start_s: 1, duration_s: 5}]}", "overlaps");
+}
+
+TEST(PilotScript, ParsesSwitchEvents) {
+  const PilotScript s = parse(R"(
+pilot:
+  gain_level: 1
+  gimbal: 0.5
+  switches:
+    - {at_s: 0, mode: manual}
+    - {at_s: 12.5, gain_level: 2, gimbal: -0.5}
+)");
+  // The top level stays the start positions.
+  EXPECT_EQ(s.gain_level, 1);
+  EXPECT_EQ(s.mode, msgs::FlightMode::Assisted);
+  EXPECT_EQ(s.gimbal, 0.5);
+  ASSERT_EQ(s.switches.size(), 2u);
+  EXPECT_EQ(s.switches[0].at_s, 0.0);
+  EXPECT_EQ(s.switches[0].mode, msgs::FlightMode::Manual);
+  EXPECT_FALSE(s.switches[0].gain_level.has_value());
+  EXPECT_FALSE(s.switches[0].gimbal.has_value());
+  EXPECT_EQ(s.switches[1].at_s, 12.5);
+  EXPECT_FALSE(s.switches[1].mode.has_value());
+  EXPECT_EQ(s.switches[1].gain_level, 2);
+  EXPECT_EQ(s.switches[1].gimbal, -0.5);
+}
+
+TEST(PilotScript, SwitchEventValidationErrors) {
+  expectError("pilot: {switches: [{mode: manual}]}", "pilot.switches[0].at_s");
+  expectError("pilot: {switches: [{at_s: -1, mode: manual}]}", "pilot.switches[0].at_s");
+  expectError("pilot: {switches: [{at_s: 3, mode: manual}, {at_s: 3, gain_level: 1}]}",
+              "pilot.switches[1].at_s': must be later than the previous event's 3 s");
+  expectError("pilot: {switches: [{at_s: 3, mode: manual}, {at_s: 1, gain_level: 1}]}",
+              "pilot.switches[1].at_s");
+  expectError("pilot: {switches: [{at_s: 1, mode: manual}, {at_s: 2}]}",
+              "pilot.switches[1]': flips no switch");
+  expectError("pilot: {switches: [{at_s: 1, mode: manual, gian_level: 1}]}", "pilot.switches[0].gian_level");
+  expectError("pilot: {switches: [{at_s: 1, mode: manual, gian_level: 1}]}",
+              "unknown key (allowed here: at_s, gain_level, gimbal, mode)");
+  expectError("pilot: {switches: [{at_s: 1, gain_level: 3}]}", "pilot.switches[0].gain_level");
+  expectError("pilot: {switches: [{at_s: 1, mode: auto}]}", "pilot.switches[0].mode");
+  expectError("pilot: {switches: [{at_s: 1, gimbal: 1.5}]}", "pilot.switches[0].gimbal");
+  expectError("pilot: {switches: {at_s: 1, mode: manual}}", "pilot.switches");
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 //     waypoint, then goes on; after the last one, holds there;
 //   - during a timed segment, gives its fixed sticks, or pushes with full strength toward a
 //     point (a net, a person) whatever the drone does;
+//   - flips the mode switch, the gain switch and the gimbal channel at the script's switch
+//     times (the first tick at or after each); they hold until the next flip;
 //   - moves the sticks through a first-order lag (the hands' reaction time);
 //   - adds erratic input when noise > 0: a filtered random process per stick of that standard
 //     deviation, plus occasional jerky flicks.
@@ -62,6 +64,7 @@ class PilotEmulator {
   TimeNs next_transmit_;
   Rng rng_;
   std::size_t waypoint_index_ = 0;
+  std::size_t next_switch_ = 0;  // the first of script_.switches not yet flipped
   double hold_elapsed_s_ = 0.0;
   bool arrived_ = false;
   PilotActivity activity_ = PilotActivity::Cruising;

@@ -10,6 +10,7 @@
 //     gain_level: 0                # gain switch position 0, 1, 2
 //     mode: assisted               # mode switch: assisted | manual
 //     gimbal: 0.0                  # gimbal channel, [-1, 1]
+//                                  #   (these three at the start of the flight; see switches)
 //     noise: 0.05                  # erratic stick noise (std of a filtered process); 0: none
 //     noise_correlation_s: 0.5     # correlation time of that process
 //     jerk_rate_hz: 0.05           # occasional jerky inputs (only when noise > 0)
@@ -23,9 +24,13 @@
 //     segments:                    # timed overrides, seconds from the start of the flight
 //       - {start_s: 10, duration_s: 3, forward: 1.0, left: 0.0, up: 0.0, yaw: 0.0}
 //       - {start_s: 20, duration_s: 5, push_toward: [x, y, z], strength: 1.0}
+//     switches:                    # timed flips, seconds from the start of the flight, each
+//       - {at_s: 12, mode: manual} #   setting one or more of mode, gain_level, gimbal (ranges
+//       - {at_s: 20, gain_level: 2, gimbal: -0.5}   # as above); a switch stays until flipped
 //
 // Validation: unknown keys (through the caller's finish()), ranges, a segment with both sticks
-// and push_toward (or strength without push_toward), and overlapping segments are errors.
+// and push_toward (or strength without push_toward), overlapping segments, and switch events
+// that set nothing or are not in strictly increasing time are errors.
 
 #include <optional>
 #include <vector>
@@ -53,6 +58,14 @@ struct PilotSegment {
   bool contains(double elapsed_s) const { return elapsed_s >= start_s && elapsed_s < start_s + duration_s; }
 };
 
+/// A flip of transmitter switches; a switch it leaves empty stays where it was (they latch).
+struct PilotSwitchEvent {
+  double at_s = 0.0;  ///< seconds from the start of the flight
+  std::optional<msgs::FlightMode> mode;
+  std::optional<int> gain_level;
+  std::optional<double> gimbal;
+};
+
 /// How the emulated person flies (defaults: a calm, practised pilot).
 struct PilotSkill {
   double approach_gain_per_s = 1.0;  ///< desired speed per metre to a waypoint when slowing
@@ -68,6 +81,7 @@ struct PilotScript {
   double full_stick_speed_mps = 2.0;
   double full_stick_climb_mps = 1.0;
   double full_stick_yaw_rate = 2.0;  ///< rad/s
+  // Switch positions at the start of the flight.
   int gain_level = 0;
   msgs::FlightMode mode = msgs::FlightMode::Assisted;
   double gimbal = 0.0;
@@ -80,6 +94,7 @@ struct PilotScript {
   PilotSkill skill;
   std::vector<PilotWaypoint> waypoints;
   std::vector<PilotSegment> segments;
+  std::vector<PilotSwitchEvent> switches;  ///< strictly increasing at_s
 
   /// Reads the `pilot:` mapping of a scenario.
   static PilotScript fromYaml(const ConfigNode& node);
