@@ -18,7 +18,18 @@ Scenario Scenario::load(const std::filesystem::path& file) {
   s.world = world::readScenarioWorld(root);
   root.read("targets", s.targets, Range::closed(-1e4, 1e4));
   root.require("pilot");
-  s.pilot = vehicle::PilotScript::fromYaml(root.child("pilot"));
+  const ConfigNode pilot = root.child("pilot");
+  s.pilot = vehicle::PilotScript::fromYaml(pilot);
+  // The pilot script cannot check this itself: the actors are another section of the file.
+  const std::vector<ConfigNode> segments = pilot.childList("segments");
+  for (std::size_t i = 0; i < s.pilot.segments.size(); ++i) {
+    const std::optional<std::size_t> actor = s.pilot.segments[i].push_toward_actor;
+    if (actor && *actor >= s.world.actors.size()) {
+      segments[i].fail("push_toward_actor",
+                       fmt::format("no actor {} in this scenario (its actors: list has {}, numbered from 0)",
+                                   *actor, s.world.actors.size()));
+    }
+  }
   root.finish();
   return s;
 }

@@ -52,6 +52,7 @@ Simulator::Simulator(const Scenario& scenario, const SimulatorConfig& config, st
       contact_period_(periodOf(config.settings.contact_check_rate_hz)) {
   command_.throttle = config.vehicle.vehicle.quadrotor.hoverThrottle();
   frame_poses_.reserve(static_cast<std::size_t>(lidar_->framePeriod() / quadrotor_.period()) + 2);
+  actor_positions_.reserve(world_.actors.size());
   frame_poses_.push_back({now(), quadrotor_.pose()});
   checkContacts();
 }
@@ -66,11 +67,18 @@ void Simulator::step() {
   const double dt = toSeconds(quadrotor_.period());
   const auto& state = quadrotor_.state();
 
-  // The pilot looks at the drone and moves the sticks; the gimbal follows its channel.
-  const vehicle::PilotObservation seen{state.position, state.velocity, yawOf(state.orientation)};
-  if (auto joystick = pilot_.update(t, seen)) {
-    last_joystick_ = *joystick;
-    outputs_.joystick = *joystick;
+  // The pilot looks at the drone and the actors and moves the sticks; the gimbal follows its
+  // channel. The actors are placed only when a tick is due, the only times the pilot looks.
+  if (t >= pilot_.nextTransmitTime()) {
+    actor_positions_.clear();
+    for (const world::Actor& actor : world_.actors)
+      actor_positions_.push_back(world::shapeAt(actor, t).bound_center);
+    const vehicle::PilotObservation seen{state.position, state.velocity, yawOf(state.orientation),
+                                         actor_positions_};
+    if (auto joystick = pilot_.update(t, seen)) {
+      last_joystick_ = *joystick;
+      outputs_.joystick = *joystick;
+    }
   }
   gimbal_.step(last_joystick_.gimbal_pitch, dt);
 

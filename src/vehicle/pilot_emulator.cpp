@@ -1,10 +1,27 @@
 #include "slopenav/vehicle/pilot_emulator.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace slopenav::vehicle {
+
+namespace {
+
+Vec3 pushTarget(const PilotSegment& segment, const PilotObservation& seen) {
+  if (segment.push_toward) return *segment.push_toward;
+  const std::size_t actor = *segment.push_toward_actor;
+  if (actor >= seen.actors.size()) {
+    throw std::invalid_argument(fmt::format(
+        "PilotEmulator::update: a segment pushes toward actor {}, but the observation has {} actors", actor,
+        seen.actors.size()));
+  }
+  return seen.actors[actor];
+}
+
+}  // namespace
 
 PilotEmulator::PilotEmulator(const PilotScript& script, std::uint64_t seed, TimeNs start_time)
     : script_(script),
@@ -94,7 +111,8 @@ Vec4 PilotEmulator::erraticInput(double dt) {
 
 std::optional<msgs::JoystickCommand> PilotEmulator::update(TimeNs t, const PilotObservation& seen) {
   if (t < next_transmit_) return std::nullopt;
-  if (!seen.position.allFinite() || !seen.velocity.allFinite() || !std::isfinite(seen.yaw)) {
+  if (!seen.position.allFinite() || !seen.velocity.allFinite() || !std::isfinite(seen.yaw) ||
+      !std::all_of(seen.actors.begin(), seen.actors.end(), [](const Vec3& a) { return a.allFinite(); })) {
     throw std::invalid_argument("PilotEmulator::update: non-finite observation");
   }
   while (next_transmit_ <= t) next_transmit_ += period_;
@@ -116,9 +134,9 @@ std::optional<msgs::JoystickCommand> PilotEmulator::update(TimeNs t, const Pilot
   Vec4 wanted;
   if (segment == script_.segments.end()) {
     wanted = followRoute(seen, dt);
-  } else if (segment->push_toward) {
+  } else if (segment->pushes()) {
     activity_ = PilotActivity::Pushing;
-    const Vec3 toward = yawRotation(seen.yaw).conjugate() * (*segment->push_toward - seen.position);
+    const Vec3 toward = yawRotation(seen.yaw).conjugate() * (pushTarget(*segment, seen) - seen.position);
     const double norm = toward.norm();
     const Vec3 direction = norm > 1e-9 ? Vec3(toward / norm) : Vec3::Zero();
     wanted = Vec4(direction.x(), direction.y(), direction.z(), 0.0) * segment->strength;

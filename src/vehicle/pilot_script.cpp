@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace slopenav::vehicle {
 
@@ -33,17 +34,32 @@ PilotSegment readSegment(const ConfigNode& node) {
   node.read("start_s", s.start_s, Range::closed(0.0, 1e6));
   node.read("duration_s", s.duration_s, Range{0.0, 1e6, true, false});
   const bool has_sticks = node.has("forward") || node.has("left") || node.has("up") || node.has("yaw");
-  if (node.has("push_toward")) {
+  const bool toward_point = node.has("push_toward");
+  const bool toward_actor = node.has("push_toward_actor");
+  if (toward_point && toward_actor) {
+    node.fail("push_toward_actor",
+              "a segment pushes toward either a point (push_toward) or an actor "
+              "(push_toward_actor), not both");
+  }
+  if (toward_point || toward_actor) {
     if (has_sticks) {
-      node.fail("push_toward",
-                "a segment gives either sticks (forward/left/up/yaw) or push_toward, not both");
+      node.fail(toward_point ? "push_toward" : "push_toward_actor",
+                "a segment gives either sticks (forward/left/up/yaw) or a push, not both");
     }
-    Vec3 target = Vec3::Zero();
-    node.read("push_toward", target, Range::closed(-1e5, 1e5));
-    s.push_toward = target;
+    if (toward_point) {
+      Vec3 target = Vec3::Zero();
+      node.read("push_toward", target, Range::closed(-1e5, 1e5));
+      s.push_toward = target;
+    } else {
+      // Only the scenario knows how many actors there are: its loader checks the upper end.
+      int actor = 0;
+      node.read("push_toward_actor", actor, 0, std::numeric_limits<int>::max());
+      s.push_toward_actor = static_cast<std::size_t>(actor);
+    }
     node.read("strength", s.strength, Range{0.0, 1.0, true, false});
   } else {
-    if (node.has("strength")) node.fail("strength", "only a push_toward segment has a strength");
+    if (node.has("strength"))
+      node.fail("strength", "only a push segment (push_toward, push_toward_actor) has a strength");
     node.read("forward", s.forward, Range::closed(-1.0, 1.0));
     node.read("left", s.left, Range::closed(-1.0, 1.0));
     node.read("up", s.up, Range::closed(-1.0, 1.0));

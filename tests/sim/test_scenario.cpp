@@ -1,6 +1,10 @@
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <set>
+#include <string>
+#include <utility>
 
 #include "sim_fixture.hpp"
 #include "slopenav/sim/scenario.hpp"
@@ -41,6 +45,33 @@ TEST(Scenario, AnUnknownKeyAnywhereIsAnError) {
   std::string typo = base;
   typo.replace(typo.find("hold_s"), 6, "hold_t");
   EXPECT_THROW(fixture::scenarioFromText("sim_test_bad", typo), ConfigError);
+}
+
+TEST(Scenario, APushTowardAnActorMustNameOneOfItsActors) {
+  // The rope scenario's pilot: section is last, so its segments follow it, then the actors.
+  auto withPush = [](int actor, int actors) {
+    std::string yaml =
+        std::string(fixture::kRopeScenario) +
+        fmt::format("  segments: [{{start_s: 1, duration_s: 2, push_toward_actor: {}}}]\n", actor);
+    if (actors > 0) yaml += "actors:\n";
+    for (int i = 0; i < actors; ++i)
+      yaml += fmt::format("  - {{type: person, path: [{{p: [2, {}, 0]}}]}}\n", i);
+    return yaml;
+  };
+  const Scenario ok = fixture::scenarioFromText("sim_test_push_ok", withPush(1, 2));
+  EXPECT_EQ(ok.pilot.segments.at(0).push_toward_actor, std::optional<std::size_t>(1));
+  for (const auto& [actor, actors] : {std::pair{2, 2}, std::pair{0, 0}}) {
+    SCOPED_TRACE(actor);
+    try {
+      fixture::scenarioFromText("sim_test_push_bad", withPush(actor, actors));
+      FAIL() << "accepted actor " << actor << " of " << actors;
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("sim_test_push_bad.yaml"), std::string::npos) << what;
+      EXPECT_NE(what.find("pilot.segments[0].push_toward_actor"), std::string::npos) << what;
+      EXPECT_NE(what.find(fmt::format("no actor {}", actor)), std::string::npos) << what;
+    }
+  }
 }
 
 TEST(Scenario, ResolvesNamesAndPathsAndListsKnownNames) {

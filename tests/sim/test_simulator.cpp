@@ -109,3 +109,31 @@ TEST(Simulator, FlyingIntoAThinRopeIsAContactWithTheRope) {
   EXPECT_LT(c.drone_position.x(), 3.0);
   EXPECT_NEAR(c.point.x(), 3.0, 0.02);
 }
+
+TEST(Simulator, ThePilotSeesTheActorsWhereTheyAreAtEachTick) {
+  std::string yaml = fixture::kRopeScenario;
+  // A person walks across the drone's nose, 3 m ahead; the pilot pushes toward it, with no lag
+  // in the hands so the sticks are the aim itself. The drone, with no controller, keeps hovering.
+  yaml += "  skill: {reaction_time_s: 0}\n";
+  yaml += "  segments: [{start_s: 0, duration_s: 5, push_toward_actor: 0}]\n";
+  yaml += "actors:\n  - {type: person, path: [{p: [3, -4, 0]}, {p: [3, 4, 0]}], speed_mps: 2}\n";
+  Simulator sim(fixture::scenarioFromText("sim_push_actor", yaml), config(), 1);
+  std::vector<double> left;
+  while (sim.now() < fromSeconds(4.0)) {
+    const TimeNs t = sim.now();
+    const vehicle::QuadrotorState seen = sim.truthState();
+    sim.step();
+    if (auto joystick = sim.takeOutputs().joystick) {
+      const Vec3 person = world::shapeAt(sim.world().actors.at(0), t).bound_center;
+      const Vec3 aim =
+          (yawRotation(yawOf(seen.orientation)).conjugate() * (person - seen.position)).normalized();
+      EXPECT_NEAR(joystick->forward, aim.x(), 1e-9);
+      EXPECT_NEAR(joystick->left, aim.y(), 1e-9);
+      EXPECT_NEAR(joystick->up, aim.z(), 1e-9);
+      left.push_back(joystick->left);
+    }
+  }
+  ASSERT_EQ(left.size(), 40u);
+  EXPECT_LT(left.front(), -0.7);  // toward the person on the right at the start...
+  EXPECT_GT(left.back(), 0.7);    // ...and on the left once it has crossed
+}

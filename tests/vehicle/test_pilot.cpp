@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "closed_loop.hpp"
@@ -12,7 +15,7 @@ namespace {
 using testing::ClosedLoopVehicle;
 
 PilotObservation observe(const Quadrotor& quad) {
-  return {quad.state().position, quad.state().velocity, yawOf(quad.state().orientation)};
+  return {quad.state().position, quad.state().velocity, yawOf(quad.state().orientation), {}};
 }
 
 double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
@@ -265,7 +268,8 @@ TEST(PilotEmulator, SwitchEventsFlipFromTheirTimeOnAndLatch) {
 
 TEST(PilotEmulator, AScriptWithoutTheNewKeysSendsTheSameCommandsAsBefore) {
   // Commands of this flight (route, noise and jerks, a stick segment, a push toward a point) as
-  // sent before the switch events existed: without the new keys, nothing changes.
+  // sent before the switch events and the pushes toward actors existed: without the new keys,
+  // nothing changes.
   PilotScript script = squareScript();
   script.noise = 0.08;
   script.jerk_rate_hz = 0.3;
@@ -307,6 +311,57 @@ TEST(PilotEmulator, AScriptWithoutTheNewKeysSendsTheSameCommandsAsBefore) {
     EXPECT_EQ(c.gain_level, 0);
     EXPECT_EQ(c.gimbal_pitch, 0.0);
   }
+}
+
+// Observations of a drone hovering at `position` with `yaw`, seeing the given actors.
+PilotObservation hoveringAt(const Vec3& position, double yaw, std::span<const Vec3> actors) {
+  return {position, Vec3::Zero(), yaw, actors};
+}
+
+TEST(PilotEmulator, APushTowardAnActorFollowsItWhereItIsAtEachTick) {
+  PilotScript script;
+  script.skill.reaction_time_s = 0.0;  // the sticks are the aim itself
+  PilotSegment push;
+  push.start_s = 0.0;
+  push.duration_s = 10.0;
+  push.push_toward_actor = 1;
+  script.segments = {push};
+  PilotEmulator pilot(script, 5, 0);
+  const Vec3 drone(0, 0, 2);
+  const double yaw = 0.3;
+  for (TimeNs t = 0; t < fromSeconds(10.0); t += fromSeconds(0.1)) {
+    // Actor 1 walks sideways across the drone's view, 6 m ahead; actor 0 stands behind it.
+    const std::array<Vec3, 2> actors{Vec3(-4, 0, 1), Vec3(6, -5 + toSeconds(t), 1)};
+    const auto cmd = pilot.update(t, hoveringAt(drone, yaw, actors));
+    ASSERT_TRUE(cmd.has_value());
+    EXPECT_EQ(pilot.activity(), PilotActivity::Pushing);
+    const Vec3 aim = (yawRotation(yaw).conjugate() * (actors[1] - drone)).normalized();
+    EXPECT_NEAR(cmd->forward, aim.x(), 1e-12);
+    EXPECT_NEAR(cmd->left, aim.y(), 1e-12);
+    EXPECT_NEAR(cmd->up, aim.z(), 1e-12);
+    // Right stick toward where the actor starts, left stick once it has walked past the nose:
+    // the aim follows the actor, not its starting point.
+    if (toSeconds(t) < 1.0) {
+      EXPECT_LT(cmd->left, -0.5);
+    }
+    if (toSeconds(t) > 8.0) {
+      EXPECT_GT(cmd->left, 0.1);
+    }
+  }
+}
+
+TEST(PilotEmulator, APushTowardAnActorItDoesNotSeeIsAnError) {
+  PilotScript script;
+  PilotSegment push;
+  push.start_s = 1.0;
+  push.duration_s = 1.0;
+  push.push_toward_actor = 1;
+  script.segments = {push};
+  PilotEmulator pilot(script, 5, 0);
+  const std::array<Vec3, 1> one_actor{Vec3(1, 0, 0)};
+  EXPECT_TRUE(pilot.update(0, hoveringAt(Vec3::Zero(), 0.0, one_actor)).has_value());  // before the push
+  EXPECT_THROW(pilot.update(fromSeconds(1.0), hoveringAt(Vec3::Zero(), 0.0, one_actor)),
+               std::invalid_argument);
 }
 
 PilotScript parse(const std::string& yaml) {
@@ -413,6 +468,30 @@ TEST(PilotScript, SwitchEventValidationErrors) {
   expectError("pilot: {switches: [{at_s: 1, mode: auto}]}", "pilot.switches[0].mode");
   expectError("pilot: {switches: [{at_s: 1, gimbal: 1.5}]}", "pilot.switches[0].gimbal");
   expectError("pilot: {switches: {at_s: 1, mode: manual}}", "pilot.switches");
+}
+
+TEST(PilotScript, ParsesAPushTowardAnActor) {
+  const PilotScript s = parse(R"(
+pilot:
+  segments:
+    - {start_s: 10, duration_s: 3, push_toward_actor: 2, strength: 0.8}
+)");
+  ASSERT_EQ(s.segments.size(), 1u);
+  EXPECT_FALSE(s.segments[0].push_toward.has_value());
+  EXPECT_EQ(s.segments[0].push_toward_actor, std::optional<std::size_t>(2));
+  EXPECT_EQ(s.segments[0].strength, 0.8);
+}
+
+TEST(PilotScript, PushTowardAnActorValidationErrors) {
+  expectError(
+      "pilot: {segments: [{start_s: 1, duration_s: 2, push_toward: [0, 0, 0], push_toward_actor: 0}]}",
+      "pilot.segments[0].push_toward_actor': a segment pushes toward either a point");
+  expectError("pilot: {segments: [{start_s: 1, duration_s: 2, yaw: 1, push_toward_actor: 0}]}",
+              "either sticks");
+  expectError("pilot: {segments: [{start_s: 1, duration_s: 2, push_toward_actor: -1}]}",
+              "pilot.segments[0].push_toward_actor");
+  expectError("pilot: {segments: [{start_s: 1, duration_s: 2, push_toward_actor: 0.5}]}",
+              "pilot.segments[0].push_toward_actor");
 }
 
 }  // namespace

@@ -145,6 +145,7 @@ class Simulator {
   /// Body poses at every physics step of the frame being scanned (the first at frame_begin_).
   std::vector<StampedPose> frame_poses_;
   std::vector<Sphere> body_spheres_;
+  std::vector<Vec3> actor_positions_;  ///< what the pilot saw of the actors at its last tick
   world::CaptureStats capture_stats_;
   ProximityTruth proximity_;
   std::vector<Contact> contacts_;

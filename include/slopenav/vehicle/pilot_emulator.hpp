@@ -9,7 +9,8 @@
 //     as a person closes the loop; yaws toward the direction of travel; hovers hold_s at a
 //     waypoint, then goes on; after the last one, holds there;
 //   - during a timed segment, gives its fixed sticks, or pushes with full strength toward a
-//     point (a net, a person) whatever the drone does;
+//     point (a net) or toward where an actor is at that tick (a walking person) whatever the
+//     drone does;
 //   - flips the mode switch, the gain switch and the gimbal channel at the script's switch
 //     times (the first tick at or after each); they hold until the next flip;
 //   - moves the sticks through a first-order lag (the hands' reaction time);
@@ -20,6 +21,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 
 #include "slopenav/common/rng.hpp"
 #include "slopenav/common/time.hpp"
@@ -28,11 +30,14 @@
 
 namespace slopenav::vehicle {
 
-/// What the pilot sees of the drone.
+/// What the pilot sees of the drone, and of the actors around it.
 struct PilotObservation {
   Vec3 position = Vec3::Zero();  ///< world, m
   Vec3 velocity = Vec3::Zero();  ///< world, m/s
   double yaw = 0.0;              ///< rad
+  /// Where each of the scenario's actors is now (world, m; the centre of its bounding box), in
+  /// the order of its `actors:`. Only a push toward an actor reads it.
+  std::span<const Vec3> actors;
 };
 
 enum class PilotActivity : std::uint8_t { Cruising, Holding, Segment, Pushing, Finished };
@@ -43,7 +48,8 @@ class PilotEmulator {
   PilotEmulator(const PilotScript& script, std::uint64_t seed, TimeNs start_time);
 
   /// Call as often as wanted; returns a command when a transmitter tick is due at or before t
-  /// (stamped t), nothing otherwise.
+  /// (stamped t), nothing otherwise. Throws std::invalid_argument on a non-finite observation,
+  /// or when a push toward an actor finds no such actor in it.
   std::optional<msgs::JoystickCommand> update(TimeNs t, const PilotObservation& seen);
 
   TimeNs nextTransmitTime() const { return next_transmit_; }

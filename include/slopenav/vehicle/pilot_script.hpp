@@ -24,14 +24,20 @@
 //     segments:                    # timed overrides, seconds from the start of the flight
 //       - {start_s: 10, duration_s: 3, forward: 1.0, left: 0.0, up: 0.0, yaw: 0.0}
 //       - {start_s: 20, duration_s: 5, push_toward: [x, y, z], strength: 1.0}
+//       - {start_s: 30, duration_s: 4, push_toward_actor: 0, strength: 1.0}
+//                                  #   toward the scenario's actors[0] where it is at each tick
+//                                  #   (the centre of its bounding box): a walking person
 //     switches:                    # timed flips, seconds from the start of the flight, each
 //       - {at_s: 12, mode: manual} #   setting one or more of mode, gain_level, gimbal (ranges
 //       - {at_s: 20, gain_level: 2, gimbal: -0.5}   # as above); a switch stays until flipped
 //
 // Validation: unknown keys (through the caller's finish()), ranges, a segment with both sticks
-// and push_toward (or strength without push_toward), overlapping segments, and switch events
-// that set nothing or are not in strictly increasing time are errors.
+// and a push, with both push_toward and push_toward_actor, or with strength without a push,
+// overlapping segments, and switch events that set nothing or are not in strictly increasing
+// time are errors. Whether push_toward_actor names an actor of the scenario is checked by the
+// scenario's loader, which knows the actors.
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -49,13 +55,16 @@ struct PilotWaypoint {
 struct PilotSegment {
   double start_s = 0.0;
   double duration_s = 0.0;
-  /// Fixed sticks (forward, left, up, yaw) when push_toward is absent.
+  /// Fixed sticks (forward, left, up, yaw) when the segment is not a push.
   double forward = 0.0, left = 0.0, up = 0.0, yaw = 0.0;
-  /// An adverse push: full-strength sticks toward this world point.
+  /// An adverse push: full-strength sticks toward this world point...
   std::optional<Vec3> push_toward;
+  /// ... or toward where this actor (index in the scenario's `actors:`) is at each tick.
+  std::optional<std::size_t> push_toward_actor;
   double strength = 1.0;
 
   bool contains(double elapsed_s) const { return elapsed_s >= start_s && elapsed_s < start_s + duration_s; }
+  bool pushes() const { return push_toward.has_value() || push_toward_actor.has_value(); }
 };
 
 /// A flip of transmitter switches; a switch it leaves empty stays where it was (they latch).
