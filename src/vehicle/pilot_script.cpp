@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace slopenav::vehicle {
 
@@ -33,23 +34,62 @@ PilotSegment readSegment(const ConfigNode& node) {
   node.read("start_s", s.start_s, Range::closed(0.0, 1e6));
   node.read("duration_s", s.duration_s, Range{0.0, 1e6, true, false});
   const bool has_sticks = node.has("forward") || node.has("left") || node.has("up") || node.has("yaw");
-  if (node.has("push_toward")) {
+  const bool toward_point = node.has("push_toward");
+  const bool toward_actor = node.has("push_toward_actor");
+  if (toward_point && toward_actor) {
+    node.fail("push_toward_actor",
+              "a segment pushes toward either a point (push_toward) or an actor "
+              "(push_toward_actor), not both");
+  }
+  if (toward_point || toward_actor) {
     if (has_sticks) {
-      node.fail("push_toward",
-                "a segment gives either sticks (forward/left/up/yaw) or push_toward, not both");
+      node.fail(toward_point ? "push_toward" : "push_toward_actor",
+                "a segment gives either sticks (forward/left/up/yaw) or a push, not both");
     }
-    Vec3 target = Vec3::Zero();
-    node.read("push_toward", target, Range::closed(-1e5, 1e5));
-    s.push_toward = target;
+    if (toward_point) {
+      Vec3 target = Vec3::Zero();
+      node.read("push_toward", target, Range::closed(-1e5, 1e5));
+      s.push_toward = target;
+    } else {
+      // Only the scenario knows how many actors there are: its loader checks the upper end.
+      int actor = 0;
+      node.read("push_toward_actor", actor, 0, std::numeric_limits<int>::max());
+      s.push_toward_actor = static_cast<std::size_t>(actor);
+    }
     node.read("strength", s.strength, Range{0.0, 1.0, true, false});
   } else {
-    if (node.has("strength")) node.fail("strength", "only a push_toward segment has a strength");
+    if (node.has("strength"))
+      node.fail("strength", "only a push segment (push_toward, push_toward_actor) has a strength");
     node.read("forward", s.forward, Range::closed(-1.0, 1.0));
     node.read("left", s.left, Range::closed(-1.0, 1.0));
     node.read("up", s.up, Range::closed(-1.0, 1.0));
     node.read("yaw", s.yaw, Range::closed(-1.0, 1.0));
   }
   return s;
+}
+
+// The switch keys mean the same at the top level (positions at the start) and in a switch event
+// (a flip); a key that is absent leaves its switch empty. Each is read even when absent, so that
+// the message about a misspelt key lists it as allowed.
+PilotSwitchEvent readSwitchPositions(const ConfigNode& node) {
+  int gain_level = 0;
+  std::string mode;
+  double gimbal = 0.0;
+  node.read("gain_level", gain_level, 0, 2);
+  node.read("mode", mode, {"assisted", "manual"});
+  node.read("gimbal", gimbal, Range::closed(-1.0, 1.0));
+  PilotSwitchEvent e;
+  if (node.has("gain_level")) e.gain_level = gain_level;
+  if (node.has("mode")) e.mode = mode == "manual" ? msgs::FlightMode::Manual : msgs::FlightMode::Assisted;
+  if (node.has("gimbal")) e.gimbal = gimbal;
+  return e;
+}
+
+PilotSwitchEvent readSwitchEvent(const ConfigNode& node) {
+  node.require("at_s");
+  PilotSwitchEvent e = readSwitchPositions(node);
+  node.read("at_s", e.at_s, Range::closed(0.0, 1e6));
+  return e;
 }
 
 }  // namespace
@@ -61,11 +101,10 @@ PilotScript PilotScript::fromYaml(const ConfigNode& node) {
   node.read("full_stick_speed_mps", p.full_stick_speed_mps, Range{0.0, 30.0, true, false});
   node.read("full_stick_climb_mps", p.full_stick_climb_mps, Range{0.0, 10.0, true, false});
   node.readDegrees("full_stick_yaw_rate_deg_s", p.full_stick_yaw_rate, Range{0.0, 720.0, true, false});
-  node.read("gain_level", p.gain_level, 0, 2);
-  std::string mode = p.mode == msgs::FlightMode::Manual ? "manual" : "assisted";
-  node.read("mode", mode, {"assisted", "manual"});
-  p.mode = mode == "manual" ? msgs::FlightMode::Manual : msgs::FlightMode::Assisted;
-  node.read("gimbal", p.gimbal, Range::closed(-1.0, 1.0));
+  const PilotSwitchEvent at_start = readSwitchPositions(node);
+  p.gain_level = at_start.gain_level.value_or(p.gain_level);
+  p.mode = at_start.mode.value_or(p.mode);
+  p.gimbal = at_start.gimbal.value_or(p.gimbal);
   node.read("noise", p.noise, Range::closed(0.0, 1.0));
   node.read("noise_correlation_s", p.noise_correlation_s, Range{0.0, 60.0, true, false});
   node.read("jerk_rate_hz", p.jerk_rate_hz, Range::closed(0.0, 10.0));
@@ -90,6 +129,22 @@ PilotScript PilotScript::fromYaml(const ConfigNode& node) {
                                    fmt::format("overlaps the segment [{:g}, {:g}) s", before.start_s,
                                                before.start_s + before.duration_s));
     }
+  }
+
+  // Listed in time order, as a pilot's notes would be: a flip out of order is more likely a typo
+  // than intended, and two flips at one time would leave the positions ambiguous.
+  const std::vector<ConfigNode> switch_nodes = node.childList("switches");
+  for (std::size_t k = 0; k < switch_nodes.size(); ++k) {
+    const PilotSwitchEvent e = readSwitchEvent(switch_nodes[k]);
+    if (!e.mode && !e.gain_level && !e.gimbal) {
+      node.fail(fmt::format("switches[{}]", k),
+                "flips no switch: give one or more of mode, gain_level, gimbal");
+    }
+    if (k > 0 && e.at_s <= p.switches.back().at_s) {
+      switch_nodes[k].fail(
+          "at_s", fmt::format("must be later than the previous event's {:g} s", p.switches.back().at_s));
+    }
+    p.switches.push_back(e);
   }
   return p;
 }
