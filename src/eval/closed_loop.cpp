@@ -3,6 +3,8 @@
 #include <cmath>
 #include <deque>
 
+#include "slopenav/vehicle/manual_flight_controller.hpp"
+
 namespace slopenav::eval {
 
 namespace {
@@ -34,6 +36,9 @@ FlightRecord flyClosedLoop(sim::Simulator& sim, Assistant& assistant, const RunS
   const planning::JoystickMapping sticks(settings.stick_mapping);
 
   std::deque<nav::NavCommand> in_flight;  // commands on their way to the autopilot
+  vehicle::ManualFlightController manual(sim.config().vehicle.vehicle.manual_flight);
+  const TimeNs manual_period = periodOf(settings.manual_control_rate_hz);
+  TimeNs next_manual = sim.now();
   msgs::JoystickCommand joystick;
   nav::NavCommand last_command;
   TimeNs next_series = sim.now();
@@ -60,10 +65,17 @@ FlightRecord flyClosedLoop(sim::Simulator& sim, Assistant& assistant, const RunS
 
     const TimeNs now = sim.now();
     if (auto command = assistant.tick(now)) in_flight.push_back(*command);
+    const bool pilot_manual = joystick.mode == msgs::FlightMode::Manual;
     while (!in_flight.empty() && in_flight.front().apply_at <= now) {
-      last_command = in_flight.front();
-      sim.setCommand(last_command.command);
+      if (!pilot_manual) {
+        last_command = in_flight.front();
+        sim.setCommand(last_command.command);
+      }
       in_flight.pop_front();
+    }
+    if (pilot_manual && now >= next_manual) {
+      sim.setCommand(manual.update(now, sim.truthOdometry(), joystick));
+      next_manual = now + manual_period;
     }
 
     const auto& state = sim.truthState();
@@ -87,6 +99,7 @@ FlightRecord flyClosedLoop(sim::Simulator& sim, Assistant& assistant, const RunS
       s.commanded_direction_clear = directionClear(sim, s.stick_velocity);
       s.battery_percent = 100.0 * sim.battery().stateOfCharge();
       s.led = sim.led();
+      s.pilot_manual = pilot_manual;
       s.mode = last_command.mode;
       s.cause = last_command.cause;
       record.series.push_back(s);

@@ -1,5 +1,7 @@
 #include "slopenav/eval/metrics.hpp"
 
+#include <algorithm>
+
 #include <Eigen/SVD>
 
 #include "slopenav/common/stats.hpp"
@@ -124,6 +126,9 @@ nlohmann::json summaryOf(const FlightRecord& record, const SummaryContext& conte
        timeHoveringAgainstStick(record.series, context.series_period_s, HoverAgainstStick::ClearCorridorOnly)},
       {"time_hovering_against_stick_s",
        timeHoveringAgainstStick(record.series, context.series_period_s, HoverAgainstStick::Any)},
+      {"manual_mode_s", static_cast<double>(std::count_if(record.series.begin(), record.series.end(),
+                                                          [](const SeriesSample& s) { return s.pilot_manual; })) *
+                            context.series_period_s},
       {"route_progress", record.waypoints_total ? static_cast<double>(record.waypoints_reached) / record.waypoints_total : 1.0},
   };
   nlohmann::json fallbacks = nlohmann::json::object(), fallback_time = nlohmann::json::object();

@@ -1,6 +1,11 @@
 #pragma once
 // The closed-loop runner: the simulator and an assistant on one clock, deterministic (unless
 // the assistant injects its measured compute time as latency).
+//
+// The pilot's mode switch is the autopilot's, as on the real drone: in `manual` the sticks fly
+// the drone through the autopilot's own manual mode (sticks -> velocity -> body rates, at
+// `manual_control_rate_hz`) and the assistant's commands are dropped, while it goes on seeing
+// the sensors; back in `assisted` its commands fly the drone again.
 
 #include <functional>
 
@@ -16,6 +21,7 @@ struct RunSettings {
   /// How the pilot's sticks are read as a velocity, for the stick-following metric (the same
   /// mapping as our planner's, so the metric measures what the pilot asked for).
   planning::JoystickMappingParams stick_mapping;
+  double manual_control_rate_hz = 100.0;  ///< the autopilot's manual mode, when the pilot selects it
 };
 
 /// Called every simulated second with the simulator (for a progress line).

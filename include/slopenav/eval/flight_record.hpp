@@ -24,6 +24,7 @@ struct SeriesSample {
   control::CommandMode mode = control::CommandMode::LevelHover;
   control::FallbackCause cause = control::FallbackCause::None;
   bool commanded_direction_clear = false;  ///< the body fits 2 m along the stick's direction
+  bool pilot_manual = false;               ///< the pilot's mode switch at manual: the sticks fly the drone
 };
 
 struct FlightRecord {
