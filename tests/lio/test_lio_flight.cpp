@@ -316,12 +316,15 @@ TEST_F(CourtyardFlight, EstimatingTheExtrinsicCorrectsAWrongRotationAndKeepsTheT
   config.extrinsics.imu_in_lidar.orientation =
       Quat(Eigen::AngleAxisd(degToRad(1.0), Vec3(1, 1, 0).normalized()));
   LidarInertialOdometry lio(config);
-  fly(lio, scene, flight, rig, realisticFlight(8.0));
+  fly(lio, scene, flight, rig, realisticFlight(15.0));
   const Quat truth = rig.lidarInImu().orientation;
   const double rotation_error = lio.state().lidarInImu().orientation.angularDistance(truth);
-  // The rotation is observable (through gravity and the turns) and improves; the translation is
-  // nearly unobservable in gentle flight (docs/lio.md), so only the trajectory is checked.
-  EXPECT_LT(rotation_error, degToRad(0.95));
+  // The rotation is observable (through gravity and the turns) and improves, slowly in gentle
+  // flight: after 8 s it has hardly moved (0.93 degrees, and 1.06 with a scan pattern whose nod
+  // rate differs by 2.2e-4 Hz), after 15 s it is 0.27 (0.34 with that pattern), so the flight is
+  // long enough for a gain no detail of the scan decides. The translation is nearly unobservable
+  // in gentle flight (docs/lio.md), so only the trajectory is checked.
+  EXPECT_LT(rotation_error, degToRad(0.5));
   EXPECT_LT(alignedAte(lio.trajectory(), flight, rig), 0.05);
 }
 
