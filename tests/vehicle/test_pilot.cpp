@@ -318,14 +318,20 @@ PilotObservation hoveringAt(const Vec3& position, double yaw, std::span<const Ve
   return {position, Vec3::Zero(), yaw, actors};
 }
 
-TEST(PilotEmulator, APushTowardAnActorFollowsItWhereItIsAtEachTick) {
+// A script whose only segment pushes toward actor 1 over [start_s, start_s + duration_s).
+PilotScript pushingTowardActorOne(double start_s, double duration_s) {
   PilotScript script;
-  script.skill.reaction_time_s = 0.0;  // the sticks are the aim itself
   PilotSegment push;
-  push.start_s = 0.0;
-  push.duration_s = 10.0;
+  push.start_s = start_s;
+  push.duration_s = duration_s;
   push.push_toward_actor = 1;
   script.segments = {push};
+  return script;
+}
+
+TEST(PilotEmulator, APushTowardAnActorFollowsItWhereItIsAtEachTick) {
+  PilotScript script = pushingTowardActorOne(0.0, 10.0);
+  script.skill.reaction_time_s = 0.0;  // the sticks are the aim itself
   PilotEmulator pilot(script, 5, 0);
   const Vec3 drone(0, 0, 2);
   const double yaw = 0.3;
@@ -351,13 +357,7 @@ TEST(PilotEmulator, APushTowardAnActorFollowsItWhereItIsAtEachTick) {
 }
 
 TEST(PilotEmulator, APushTowardAnActorItDoesNotSeeIsAnError) {
-  PilotScript script;
-  PilotSegment push;
-  push.start_s = 1.0;
-  push.duration_s = 1.0;
-  push.push_toward_actor = 1;
-  script.segments = {push};
-  PilotEmulator pilot(script, 5, 0);
+  PilotEmulator pilot(pushingTowardActorOne(1.0, 1.0), 5, 0);
   const std::array<Vec3, 1> one_actor{Vec3(1, 0, 0)};
   EXPECT_TRUE(pilot.update(0, hoveringAt(Vec3::Zero(), 0.0, one_actor)).has_value());  // before the push
   EXPECT_THROW(pilot.update(fromSeconds(1.0), hoveringAt(Vec3::Zero(), 0.0, one_actor)),
