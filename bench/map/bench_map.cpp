@@ -27,12 +27,17 @@ struct BenchMapOptions {
   double speed = 2.0;
   std::int64_t seed = -1;  // -1: the source's own seed
   bool no_octomap = false;
+  int threads = 0;  // 0: the map configuration's
 };
 
 void runBenchMap(const BenchMapOptions& o) {
   const ConfigNode map_node = ConfigNode::loadFile(o.map_config);
-  const mapping::MapConfig config = mapping::MapConfig::fromYaml(map_node);
+  mapping::MapConfig config = mapping::MapConfig::fromYaml(map_node);
   map_node.finish();
+  if (o.threads > 0) {
+    config.threads = o.threads;
+    if (auto v = config.check()) throw ConfigError("--threads: " + v->what);
+  }
 
   MapBenchmarkOptions options;
   options.source = o.source;
@@ -88,6 +93,10 @@ void addBenchMapCommand(CLI::App& bench_group) {
   cmd->add_option("--speed", options->speed, "flight speed, m/s")->check(CLI::Range(0.1, 20.0))->capture_default_str();
   cmd->add_option("--seed", options->seed, "seed of the flight (-1: the scenario's or the synthetic scene's own)");
   cmd->add_flag("--no-octomap", options->no_octomap, "skip the OctoMap peer");
+  cmd->add_option("--threads", options->threads,
+                  "threads of our map (1, 2, 4 or 8; default: the map configuration's); with more than one, the "
+                  "frames are replayed on one thread too")
+      ->check(CLI::Range(1, 8));
   cmd->callback([options] { runBenchMap(*options); });
 }
 

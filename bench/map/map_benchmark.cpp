@@ -1,5 +1,7 @@
 #include "map_benchmark.hpp"
 
+#include <optional>
+
 #include <octomap/OcTree.h>
 
 #include <spdlog/spdlog.h>
@@ -67,36 +69,53 @@ double meanSpeed(const std::vector<msgs::RegisteredFrame>& frames) {
   return first && last->stamp > first->stamp ? path / toSeconds(last->stamp - first->stamp) : 0.0;
 }
 
-}  // namespace
-
-nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames, const mapping::MapConfig& config,
-                               const msgs::Mid360Pattern& pattern, const MapBenchmarkOptions& options) {
-  mapping::OccupancyMap map(config);
+// One replay of the frames through our map.
+struct MapRun {
   std::vector<double> update_ms;
   mapping::FrameTimes sum;
   double points = 0.0, valid = 0.0, infinite = 0.0, blind = 0.0, traversed = 0.0, cells = 0.0, changes = 0.0;
+  std::vector<std::size_t> changes_per_frame;
   std::vector<std::vector<Vec3>> infinite_endpoints;
+  std::size_t bytes_per_cell = 0;
+};
+
+MapRun replay(const std::vector<msgs::RegisteredFrame>& frames, const mapping::MapConfig& config,
+              const msgs::Mid360Pattern& pattern) {
+  mapping::OccupancyMap map(config);
+  MapRun run;
+  run.bytes_per_cell = map.bytesPerCell();
   for (const msgs::RegisteredFrame& f : frames) {
     const mapping::FrameStats s = map.insertFrame(f, pattern);
-    update_ms.push_back(s.time.total_ms);
-    sum.sliding_ms += s.time.sliding_ms;
-    sum.ray_casting_ms += s.time.ray_casting_ms;
-    sum.infinite_points_ms += s.time.infinite_points_ms;
-    sum.inflation_ms += s.time.inflation_ms;
-    sum.frontiers_ms += s.time.frontiers_ms;
-    sum.total_ms += s.time.total_ms;
-    points += static_cast<double>(s.points_received + s.invalid_received);
-    valid += static_cast<double>(s.points_received);
-    infinite += static_cast<double>(s.infinite_points);
-    blind += static_cast<double>(s.blind_points);
-    traversed += static_cast<double>(s.cells_traversed);
-    cells += static_cast<double>(s.cells_updated);
-    changes += static_cast<double>(s.state_changes);
-    auto& ends = infinite_endpoints.emplace_back();
+    run.update_ms.push_back(s.time.total_ms);
+    run.sum.sliding_ms += s.time.sliding_ms;
+    run.sum.ray_casting_ms += s.time.ray_casting_ms;
+    run.sum.infinite_points_ms += s.time.infinite_points_ms;
+    run.sum.inflation_ms += s.time.inflation_ms;
+    run.sum.frontiers_ms += s.time.frontiers_ms;
+    run.sum.total_ms += s.time.total_ms;
+    run.points += static_cast<double>(s.points_received + s.invalid_received);
+    run.valid += static_cast<double>(s.points_received);
+    run.infinite += static_cast<double>(s.infinite_points);
+    run.blind += static_cast<double>(s.blind_points);
+    run.traversed += static_cast<double>(s.cells_traversed);
+    run.cells += static_cast<double>(s.cells_updated);
+    run.changes += static_cast<double>(s.state_changes);
+    run.changes_per_frame.push_back(s.state_changes);
+    auto& ends = run.infinite_endpoints.emplace_back();
     for (const auto& ray : map.lastInfiniteRays()) {
       ends.push_back(ray.origin + ray.direction * (config.rays.range_max + kBeyondRange));
     }
   }
+  return run;
+}
+
+}  // namespace
+
+nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames, const mapping::MapConfig& config,
+                               const msgs::Mid360Pattern& pattern, const MapBenchmarkOptions& options) {
+  const MapRun run = replay(frames, config, pattern);
+  const std::vector<double>& update_ms = run.update_ms;
+  const mapping::FrameTimes& sum = run.sum;
   const double n = std::max<double>(1.0, static_cast<double>(frames.size()));
   const Summary ours = summarize(update_ms);
   // The first second fills an empty map (every cell it sees changes state): reported apart.
@@ -112,13 +131,13 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
   if (!options.scenario.empty()) j["scenario"] = options.scenario;
   j["sensor_speed_mps"] = meanSpeed(frames);
   j["frames"] = frames.size();
-  j["points_per_frame"] = points / n;
-  j["valid_points_per_frame"] = valid / n;
-  j["infinite_points_per_frame"] = infinite / n;
-  j["blind_points_per_frame"] = blind / n;
-  j["cells_traversed_per_frame"] = traversed / n;
-  j["cells_updated_per_frame"] = cells / n;
-  j["state_changes_per_frame"] = changes / n;
+  j["points_per_frame"] = run.points / n;
+  j["valid_points_per_frame"] = run.valid / n;
+  j["infinite_points_per_frame"] = run.infinite / n;
+  j["blind_points_per_frame"] = run.blind / n;
+  j["cells_traversed_per_frame"] = run.traversed / n;
+  j["cells_updated_per_frame"] = run.cells / n;
+  j["state_changes_per_frame"] = run.changes / n;
   j["update_ms_median"] = ours.median;
   j["update_ms_p99"] = ours.p99;
   j["update_ms_max"] = ours.max;
@@ -132,20 +151,36 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
   j["share_inflation"] = ratio(sum.inflation_ms, sum.total_ms);
   j["share_frontiers"] = ratio(sum.frontiers_ms, sum.total_ms);
   j["share_sliding"] = ratio(sum.sliding_ms, sum.total_ms);
-  j["bytes_per_cell"] = map.bytesPerCell();
+  j["map_threads"] = config.threads;
+  j["bytes_per_cell"] = run.bytes_per_cell;
   j["window_cells"] = {w.x(), w.y(), w.z()};
-  j["window_memory_mb"] = window_cells * static_cast<double>(map.bytesPerCell()) / (1024.0 * 1024.0);
+  j["window_memory_mb"] = window_cells * static_cast<double>(run.bytes_per_cell) / (1024.0 * 1024.0);
   j["resolution_m"] = config.resolution;
   j["range_max_m"] = config.rays.range_max;
   j["r_occ_m"] = config.inflation.r_occ;
   j["r_unk_m"] = config.inflation.r_unk;
+  // With a team of threads, the same frames again on one thread: what the team buys, and the
+  // check that it leaves the same map (the same state changes in every frame).
+  std::optional<Summary> one_thread;
+  if (config.threads > 1) {
+    mapping::MapConfig single = config;
+    single.threads = 1;
+    const MapRun alone = replay(frames, single, pattern);
+    one_thread = summarize(alone.update_ms);
+    j["update_ms_median_one_thread"] = one_thread->median;
+    j["update_ms_p99_one_thread"] = one_thread->p99;
+    j["speedup_of_the_threads"] = ratio(one_thread->median, ours.median);
+    j["same_map_as_one_thread"] = alone.changes_per_frame == run.changes_per_frame;
+  }
   if (options.run_octomap) {
-    const OctomapRun peer = runOctomap(frames, infinite_endpoints, config);
+    const OctomapRun peer = runOctomap(frames, run.infinite_endpoints, config);
     const Summary theirs = summarize(peer.update_ms);
     j["octomap_rays_per_frame"] = static_cast<double>(peer.rays) / n;
     j["octomap_update_ms_median"] = theirs.median;
     j["octomap_update_ms_p99"] = theirs.p99;
     j["speedup_vs_octomap"] = ratio(theirs.median, ours.median);
+    // OctoMap runs on one thread: the ratio of our one-thread update too.
+    j["speedup_vs_octomap_one_thread"] = ratio(theirs.median, one_thread ? one_thread->median : ours.median);
   }
   j["target_speedup_vs_octomap"] = 50.0;
   j["target_update_ms_p99"] = 5.0;

@@ -23,7 +23,10 @@ struct MapBenchmarkOptions {
 /// and, as points 1 m beyond range_max along their beams, the invalid returns our map took as
 /// infinite points (so that both clear the same beams up to the range), with the sensor
 /// position at the frame's end as origin (insertPointCloud takes one origin), maxrange =
-/// range_max, no discretisation, inner nodes updated (lazy_eval off).
+/// range_max, no discretisation, inner nodes updated (lazy_eval off). With config.threads > 1 the
+/// frames are also replayed through a map of one thread, for the speedup of the threads, a
+/// ratio to OctoMap (which runs on one thread) thread for thread, and the check that both maps
+/// changed the same cells.
 nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames, const mapping::MapConfig& config,
                                const msgs::Mid360Pattern& pattern, const MapBenchmarkOptions& options = {});
 

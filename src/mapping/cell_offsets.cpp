@@ -56,7 +56,7 @@ CellOffsets::CellOffsets(std::vector<Vec3i> offsets, const RingWindow& window) :
       for (std::uint32_t phase = 0; phase < 8; ++phase) {
         const int p = static_cast<int>(phase);
         for (int block = (lower_.x() + p - 7) / 8 - 1; block * 8 <= upper_.x() + p; ++block) {
-          RowChunk chunk{block * 8 + row, {}};
+          RowChunk chunk{block * 8 + row, y, {}};
           bool any = false;
           for (const Vec3i& d : offsets_) {
             const int lane = d.x() + p - block * 8;
@@ -69,7 +69,7 @@ CellOffsets::CellOffsets(std::vector<Vec3i> offsets, const RingWindow& window) :
           row_used = row_used || any;
         }
       }
-      if (row_used) row_starts_.push_back(lower_.x() + row);
+      if (row_used) row_starts_.push_back({lower_.x() + row, y});
     }
   const int values = 2 * reach_ + 1;
   by_component_.resize(static_cast<std::size_t>(3 * values));

@@ -30,15 +30,21 @@ void InflationCounters::resetAll() {
 }
 
 void InflationCounters::scatter(const RingWindow& window, HugePageVector<std::uint16_t>& counters,
-                                const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta) {
+                                const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta,
+                                const SlotOwner& owner) {
   if (window.size().x() % 8 == 0 && window.holdsNeighbourhood(idx, offsets.lower(), offsets.upper())) {
     // Fast path (most cells): the whole neighbourhood is in the window and does not wrap, so
     // each x-row of it is one or two aligned blocks of eight counters, one vector add each.
     // (Copies in and out of locals let the compiler use one SIMD add: the counters and the
     // masks have the same type and might otherwise alias.)
+    // In a parallel stage, only the owner's rows (most neighbourhoods lie in one stripe).
+    const std::uint32_t centre_row = owner.rowOf(slot);
+    const SlotOwner::Share share = owner.shareOfRows(centre_row, offsets.lower().y(), offsets.upper().y());
+    if (share == SlotOwner::Share::None) return;
     const std::uint32_t phase = slot & 7;
     std::uint16_t* base = counters.data() + kPadding + slot - phase;
     for (const CellOffsets::RowChunk& chunk : offsets.chunks(phase)) {
+      if (share == SlotOwner::Share::Some && !owner.ownsRow(centre_row + static_cast<std::uint32_t>(chunk.y))) continue;
       std::uint16_t* p = base + chunk.linear;
       std::array<std::uint16_t, 8> row, mask;
       std::memcpy(row.data(), p, sizeof(row));
@@ -52,40 +58,54 @@ void InflationCounters::scatter(const RingWindow& window, HugePageVector<std::ui
     }
     return;
   }
-  addInWindow(window, counters, offsets.offsets(), idx, delta);
+  addInWindow(window, counters, offsets.offsets(), idx, delta, owner);
 }
 
 void InflationCounters::addInWindow(const RingWindow& window, HugePageVector<std::uint16_t>& counters,
-                                    std::span<const Vec3i> offsets, const Vec3i& idx, int delta) {
+                                    std::span<const Vec3i> offsets, const Vec3i& idx, int delta,
+                                    const SlotOwner& owner) {
   window.forEachInWindow(idx, offsets, [&](std::uint32_t target) {
+    if (!owner.owns(target)) return;
     std::uint16_t& c = counters[kPadding + target];
     c = static_cast<std::uint16_t>(c + delta);
   });
 }
 
-void InflationCounters::prefetch(std::uint32_t slot, Occupancy from, Occupancy to) const {
-  if (from == Occupancy::Occupied || to == Occupancy::Occupied) {
-    for (const std::int32_t off : occupied_offsets_.rowStarts()) prefetchForWrite(n_occ_.data() + kPadding + slot + off);
-  }
-  if (unknown_inflation_ && (from == Occupancy::Unknown || to == Occupancy::Unknown)) {
-    for (const std::int32_t off : unknown_offsets_.rowStarts()) prefetchForWrite(n_unk_.data() + kPadding + slot + off);
-  }
+void InflationCounters::prefetch(std::uint32_t slot, Occupancy from, Occupancy to, const SlotOwner& owner) const {
+  // Only the rows this member writes: a hint for another member's row would pull its cache line
+  // away from the core that writes it.
+  const std::uint32_t row = owner.rowOf(slot);
+  auto hint = [&](const HugePageVector<std::uint16_t>& counters, const CellOffsets& offsets) {
+    const SlotOwner::Share share = owner.shareOfRows(row, offsets.lower().y(), offsets.upper().y());
+    if (share == SlotOwner::Share::None) return;
+    for (const CellOffsets::RowStart& start : offsets.rowStarts()) {
+      if (share == SlotOwner::Share::All || owner.ownsRow(row + static_cast<std::uint32_t>(start.y))) {
+        prefetchForWrite(counters.data() + kPadding + slot + start.linear);
+      }
+    }
+  };
+  if (from == Occupancy::Occupied || to == Occupancy::Occupied) hint(n_occ_, occupied_offsets_);
+  if (unknown_inflation_ && (from == Occupancy::Unknown || to == Occupancy::Unknown)) hint(n_unk_, unknown_offsets_);
 }
 
 void InflationCounters::apply(const RingWindow& window, const Vec3i& idx, std::uint32_t slot, Occupancy from,
-                              Occupancy to) {
-  if (from == Occupancy::Occupied) scatter(window, n_occ_, occupied_offsets_, idx, slot, -1);
-  if (to == Occupancy::Occupied) scatter(window, n_occ_, occupied_offsets_, idx, slot, +1);
+                              Occupancy to, const SlotOwner& owner) {
+  if (from == Occupancy::Occupied) scatter(window, n_occ_, occupied_offsets_, idx, slot, -1, owner);
+  if (to == Occupancy::Occupied) scatter(window, n_occ_, occupied_offsets_, idx, slot, +1, owner);
   if (!unknown_inflation_) return;
-  if (from == Occupancy::Unknown) scatter(window, n_unk_, unknown_offsets_, idx, slot, -1);
-  if (to == Occupancy::Unknown) scatter(window, n_unk_, unknown_offsets_, idx, slot, +1);
+  if (from == Occupancy::Unknown) scatter(window, n_unk_, unknown_offsets_, idx, slot, -1, owner);
+  if (to == Occupancy::Unknown) scatter(window, n_unk_, unknown_offsets_, idx, slot, +1, owner);
 }
 
 void InflationCounters::forgetDeparting(const RingWindow& window, const Vec3i& idx, std::uint32_t slot, Occupancy state,
                                         int axis, int interior_sign) {
   const std::size_t side = static_cast<std::size_t>(2 * axis + (interior_sign > 0 ? 1 : 0));
-  if (state == Occupancy::Occupied) scatter(window, n_occ_, occupied_beyond_slab_[side], idx, slot, -1);
-  if (unknown_inflation_ && state != Occupancy::Unknown) scatter(window, n_unk_, unknown_beyond_slab_[side], idx, slot, +1);
+  // Sliding runs on one thread, which writes every counter.
+  const SlotOwner all;
+  if (state == Occupancy::Occupied) scatter(window, n_occ_, occupied_beyond_slab_[side], idx, slot, -1, all);
+  if (unknown_inflation_ && state != Occupancy::Unknown) {
+    scatter(window, n_unk_, unknown_beyond_slab_[side], idx, slot, +1, all);
+  }
 }
 
 void InflationCounters::resetEntering(std::uint32_t slot) {
@@ -104,7 +124,7 @@ void InflationCounters::addToEnteringSlab(const RingWindow& window, const Vec3i&
   const int component = slab_coordinate - idx[axis];
   auto addOver = [&](HugePageVector<std::uint16_t>& counters, const CellOffsets& offsets, int delta) {
     if (std::abs(component) <= offsets.reach()) {
-      addInWindow(window, counters, offsets.withComponent(axis, component), idx, delta);
+      addInWindow(window, counters, offsets.withComponent(axis, component), idx, delta, SlotOwner{});
     }
   };
   if (state == Occupancy::Occupied) addOver(n_occ_, occupied_offsets_, +1);

@@ -1,8 +1,11 @@
 #include "slopenav/mapping/map_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
+
+#include "slopenav/mapping/ring_window.hpp"
 
 namespace slopenav::mapping {
 
@@ -13,6 +16,7 @@ constexpr double kMaxInflationRadiusCells = 24.0;
 constexpr int kMinWindowSide = 4;
 constexpr int kMaxWindowSide = 4096;
 constexpr double kMaxWindowCells = 268'435'456.0;  // 2^28 cells: 2 GiB at 8 bytes per cell
+constexpr int kMaxThreads = 8;
 
 bool isPowerOfTwo(int n) { return n > 0 && (n & (n - 1)) == 0; }
 
@@ -63,6 +67,7 @@ void readInfinitePoints(const ConfigNode& node, InfinitePointsConfig& f) {
 MapConfig MapConfig::fromYaml(const ConfigNode& node) {
   MapConfig c;
   node.read("resolution", c.resolution, Range::closed(0.01, 1.0));
+  node.read("threads", c.threads, 1, kMaxThreads);
   if (auto n = node.optionalChild("window")) readWindow(*n, c.window);
   if (auto n = node.optionalChild("probability")) readProbability(*n, c.probability);
   if (auto n = node.optionalChild("rays")) readRays(*n, c.rays);
@@ -104,6 +109,14 @@ std::optional<ConfigViolation> MapConfig::check() const {
     cells *= size[a];
   }
   if (cells > kMaxWindowCells) return ConfigViolation{"window.size_cells", "more than 2^28 cells"};
+  if (!isPowerOfTwo(threads) || threads > kMaxThreads) {
+    return ConfigViolation{"threads", fmt::format("must be 1, 2, 4 or 8, got {}", threads)};
+  }
+  // Each member owns stripes of one brick along y (SlotOwner).
+  if (threads * RingWindow::kBrickSide > size.y()) {
+    return ConfigViolation{"threads", fmt::format("at most {} for a window {} cells wide along y",
+                                                  std::max(1, size.y() / RingWindow::kBrickSide), size.y())};
+  }
   const double smallest_side = size.minCoeff() * resolution;
   if (!(window.slide_threshold >= 0.0) || window.slide_threshold > smallest_side / 4.0) {
     return ConfigViolation{"window.slide_threshold",

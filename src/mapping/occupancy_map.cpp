@@ -38,6 +38,24 @@ FrameRejection checkTrajectory(const std::vector<StampedPose>& trajectory) {
   return FrameRejection::None;
 }
 
+// The items [begin, end) of n that member k of a team of `members` takes.
+std::pair<std::size_t, std::size_t> shareOf(std::size_t n, int k, int members) {
+  const auto m = static_cast<std::size_t>(members);
+  const auto i = static_cast<std::size_t>(k);
+  return {n * i / m, n * (i + 1) / m};
+}
+
+// Adds the counts of a part of the frame's work (not its stamp, rejection or times).
+void addCounts(FrameStats& total, const FrameStats& part) {
+  static constexpr std::size_t FrameStats::*kCounts[] = {
+      &FrameStats::points_used,       &FrameStats::points_beyond_range, &FrameStats::points_outside_window,
+      &FrameStats::skipped_non_finite, &FrameStats::skipped_absurd,     &FrameStats::skipped_too_close,
+      &FrameStats::infinite_points,    &FrameStats::blind_points,       &FrameStats::invalid_bad_line,
+      &FrameStats::cells_traversed,    &FrameStats::bricks_passed_over, &FrameStats::cells_updated,
+      &FrameStats::cells_hit};
+  for (const auto count : kCounts) total.*count += part.*count;
+}
+
 }  // namespace
 
 std::string_view toString(FrameRejection rejection) {
@@ -61,10 +79,16 @@ OccupancyMap::OccupancyMap(const MapConfig& config)
       slide_threshold_cells_(static_cast<int>(std::floor(config_.window.slide_threshold / config_.resolution + 1e-9))),
       cells_(window_.cellCount()),
       saturated_cells_(window_.brickCount(), 0),
-      settled_cells_(window_.brickCount(), 0) {
+      settled_cells_(window_.brickCount(), 0),
+      team_(std::make_unique<TaskTeam>(config_.threads)),
+      lanes_(static_cast<std::size_t>(config_.threads)) {
   for (int axis = 0; axis < 3; ++axis) known_in_layer_[axis].assign(static_cast<std::size_t>(window_.size()[axis]), 0);
-  // A clipped ray crosses at most the sum of the window sides in cells.
-  for (auto& slots : ray_cells_) slots.reserve(static_cast<std::size_t>(window_.size().sum()) + 1);
+  for (int k = 0; k < config_.threads; ++k) {
+    Lane& lane = lanes_[static_cast<std::size_t>(k)];
+    lane.owner = SlotOwner(window_, config_.threads, k);
+    lane.hits.resize(lanes_.size());
+    lane.crossed.resize(lanes_.size());
+  }
   for (int axis = 0; axis < 3; ++axis) {
     for (const int sign : {-1, 1}) frontier_beyond_slab_.push_back(frontier_offsets_.beyondSlab(axis, sign, window_));
   }
@@ -94,12 +118,13 @@ FrameStats OccupancyMap::insertFrame(const msgs::RegisteredFrame& frame, const m
   }
 
   Stopwatch stage;
+  for (Lane& lane : lanes_) lane.counts = FrameStats{};
   beginFrame();
   followSensor(frame.sensor_trajectory.back().pose.position, stats);
   stats.time.sliding_ms = stage.elapsedMs();
 
   stage.restart();
-  castValidPoints(frame, stats);
+  castValidPoints(frame);
   stats.time.ray_casting_ms = stage.elapsedMs();
 
   stage.restart();
@@ -107,6 +132,7 @@ FrameStats OccupancyMap::insertFrame(const msgs::RegisteredFrame& frame, const m
   stats.time.infinite_points_ms = stage.elapsedMs();
 
   updateCounters(stats);
+  for (const Lane& lane : lanes_) addCounts(stats, lane.counts);
   last_update_stamp_ = frame.stamp;
   stats.time.total_ms = total.elapsedMs();
   return stats;
@@ -127,13 +153,13 @@ void OccupancyMap::beginFrame() {
   std::copy(saturated_cells_.begin(), saturated_cells_.end(), settled_cells_.begin());
 }
 
-void OccupancyMap::update(Cell& cell, std::uint32_t slot, bool hit, FrameStats& stats) {
+void OccupancyMap::update(Cell& cell, std::uint32_t slot, bool hit, Lane& lane) {
   cell.stamp = frame_stamp_;
   const LogOdds before = cell.log_odds;
   const LogOdds after = hit ? model_.afterHit(before) : model_.afterMiss(before);
   cell.log_odds = after;
-  ++stats.cells_updated;
-  stats.cells_hit += hit ? 1 : 0;
+  ++lane.counts.cells_updated;
+  lane.counts.cells_hit += hit ? 1 : 0;
   const LogOdds saturation = model_.clampMin();
   const std::uint32_t brick = window_.brickOfSlot(slot);
   if ((before == saturation) != (after == saturation)) {
@@ -145,12 +171,12 @@ void OccupancyMap::update(Cell& cell, std::uint32_t slot, bool hit, FrameStats& 
   if (before != saturation) ++settled_cells_[brick];
   const Occupancy from = model_.classify(before);
   const Occupancy to = model_.classify(after);
-  if (from != to) changes_.push_back({slot, from, to});
+  if (from != to) lane.changes.push_back({slot, from, to});
 }
 
-void OccupancyMap::collectRayCells(const Ray& ray, std::vector<std::uint32_t>& slots, FrameStats& stats) const {
-  slots.clear();
+void OccupancyMap::collectRayCells(const Ray& ray, Lane& lane) const {
   const double resolution = config_.resolution;
+  std::uint64_t collected = 0;
   auto collectCells = [&](const Vec3& a, const Vec3& b) {
     // The ends lie in the window box; a clipped end on its far faces falls in a cell just outside.
     // The walk stays in the box of its end cells (per axis it moves monotonically from one to
@@ -158,8 +184,8 @@ void OccupancyMap::collectRayCells(const Ray& ray, std::vector<std::uint32_t>& s
     // dropped (most runs).
     auto collect = [&](const Vec3i& idx) {
       const std::uint32_t slot = window_.slotOf(idx);
-      prefetchForWrite(&cells_[slot]);
-      slots.push_back(slot);
+      lane.crossed[lane.owner.ownerOf(slot)].push_back(slot);
+      ++collected;
       return true;
     };
     if (window_.contains(cellIndexOf(a, resolution)) && window_.contains(cellIndexOf(b, resolution))) {
@@ -220,23 +246,33 @@ void OccupancyMap::collectRayCells(const Ray& ray, std::vector<std::uint32_t>& s
     return true;
   });
   if (in_run) collectCells(run_start, ray.end);
-  stats.bricks_passed_over += passed_over;
-  stats.cells_traversed += slots.size();
+  lane.counts.bricks_passed_over += passed_over;
+  lane.counts.cells_traversed += collected;
 }
 
-void OccupancyMap::castFreeRays(std::span<const Ray> rays, FrameStats& stats) {
-  // Software pipelining: the cells of ray i + 1 are found (and their memory requested) before
-  // ray i is applied, so the cache misses of far cells overlap instead of queueing one by one.
-  if (rays.empty()) return;
+void OccupancyMap::castFreeRays() {
+  // Every member walks its own rays and sorts the cells they cross by owner; then every member
+  // applies the misses of its own cells. While the rays are walked no brick count changes, so
+  // which bricks are passed over does not depend on how the rays are shared out.
+  team_->run([&](int k) {
+    Lane& lane = lanes_[static_cast<std::size_t>(k)];
+    for (std::vector<std::uint32_t>& slots : lane.crossed) slots.clear();
+    for (const Ray& ray : lane.rays) collectRayCells(ray, lane);
+  });
+  team_->run([&](int k) {
+    for (const Lane& from : lanes_) applyMisses(from.crossed[static_cast<std::size_t>(k)], lanes_[static_cast<std::size_t>(k)]);
+  });
+}
+
+void OccupancyMap::applyMisses(std::span<const std::uint32_t> slots, Lane& lane) {
+  // Far cells are cache misses: each cell is requested some cells ahead, so that they overlap.
+  constexpr std::size_t kAhead = 16;
   const LogOdds saturation = model_.clampMin();
-  collectRayCells(rays[0], ray_cells_[0], stats);
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    if (i + 1 < rays.size()) collectRayCells(rays[i + 1], ray_cells_[(i + 1) & 1], stats);
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    if (i + kAhead < slots.size()) prefetchForWrite(&cells_[slots[i + kAhead]]);
+    Cell& cell = cells_[slots[i]];
     // A cell at the free clamp is left as it is: a miss would not change it.
-    for (const std::uint32_t slot : ray_cells_[i & 1]) {
-      Cell& cell = cells_[slot];
-      if (cell.stamp != frame_stamp_ && cell.log_odds != saturation) update(cell, slot, false, stats);
-    }
+    if (cell.stamp != frame_stamp_ && cell.log_odds != saturation) update(cell, slots[i], false, lane);
   }
 }
 
@@ -251,44 +287,60 @@ bool OccupancyMap::occupiedAlong(Vec3 a, Vec3 b) const {
   return found;
 }
 
-void OccupancyMap::castValidPoints(const msgs::RegisteredFrame& frame, FrameStats& stats) {
+void OccupancyMap::castValidPoints(const msgs::RegisteredFrame& frame) {
   const RayConfig& rc = config_.rays;
   const Box clip = windowBounds();
-  TrajectoryCursor cursor(frame.sensor_trajectory);
-  rays_.clear();
-  // Hits first, so that a cell any point ends in is a hit however many rays cross it.
-  for (const msgs::RegisteredPoint& p : frame.points) {
-    const Vec3 end = p.position.cast<double>();
-    if (!end.allFinite()) {
-      ++stats.skipped_non_finite;
-      continue;
+  // Each member takes a share of the points: their rays, and their hit cells sorted by owner.
+  team_->run([&](int k) {
+    Lane& lane = lanes_[static_cast<std::size_t>(k)];
+    lane.rays.clear();
+    for (std::vector<std::uint32_t>& slots : lane.hits) slots.clear();
+    TrajectoryCursor cursor(frame.sensor_trajectory);
+    const auto [begin, end] = shareOf(frame.points.size(), k, team_->size());
+    for (std::size_t i = begin; i < end; ++i) {
+      const msgs::RegisteredPoint& p = frame.points[i];
+      const Vec3 point = p.position.cast<double>();
+      if (!point.allFinite()) {
+        ++lane.counts.skipped_non_finite;
+        continue;
+      }
+      const Vec3 origin = cursor.positionAt(frame.timebase_ns + static_cast<TimeNs>(p.offset_time_ns));
+      const double distance = (point - origin).norm();
+      if (!(distance <= rc.sanity_distance)) {
+        ++lane.counts.skipped_absurd;
+        continue;
+      }
+      if (distance < rc.range_min) {
+        ++lane.counts.skipped_too_close;
+        continue;
+      }
+      ++lane.counts.points_used;
+      Ray ray{origin, point};
+      if (distance > rc.range_max) {
+        ray.end = origin + (point - origin) * (rc.range_max / distance);
+        ++lane.counts.points_beyond_range;
+      } else if (const Vec3i idx = cellIndexOf(point, config_.resolution); window_.contains(idx)) {
+        const std::uint32_t slot = window_.slotOf(idx);
+        lane.hits[lane.owner.ownerOf(slot)].push_back(slot);
+      } else {
+        ++lane.counts.points_outside_window;
+      }
+      if (clipSegmentToBox(ray.origin, ray.end, clip)) lane.rays.push_back(ray);
     }
-    const Vec3 origin = cursor.positionAt(frame.timebase_ns + static_cast<TimeNs>(p.offset_time_ns));
-    const double distance = (end - origin).norm();
-    if (!(distance <= rc.sanity_distance)) {
-      ++stats.skipped_absurd;
-      continue;
+  });
+  // Hits first, each member on its own cells, so that a cell any point ends in is a hit however
+  // many rays cross it.
+  team_->run([&](int k) {
+    Lane& lane = lanes_[static_cast<std::size_t>(k)];
+    for (const Lane& from : lanes_) {
+      for (const std::uint32_t slot : from.hits[static_cast<std::size_t>(k)]) {
+        Cell& cell = cells_[slot];
+        if (cell.stamp != frame_stamp_) update(cell, slot, true, lane);
+      }
     }
-    if (distance < rc.range_min) {
-      ++stats.skipped_too_close;
-      continue;
-    }
-    ++stats.points_used;
-    Ray ray{origin, end};
-    if (distance > rc.range_max) {
-      ray.end = origin + (end - origin) * (rc.range_max / distance);
-      ++stats.points_beyond_range;
-    } else if (const Vec3i idx = cellIndexOf(end, config_.resolution); window_.contains(idx)) {
-      const std::uint32_t slot = window_.slotOf(idx);
-      Cell& cell = cells_[slot];
-      if (cell.stamp != frame_stamp_) update(cell, slot, true, stats);
-    } else {
-      ++stats.points_outside_window;
-    }
-    if (clipSegmentToBox(ray.origin, ray.end, clip)) rays_.push_back(ray);
-  }
+  });
   // Then one miss for each cell crossed that no point ended in.
-  castFreeRays(rays_, stats);
+  castFreeRays();
 }
 
 void OccupancyMap::castInvalidReturns(const msgs::RegisteredFrame& frame, const msgs::BeamPattern& pattern,
@@ -299,45 +351,59 @@ void OccupancyMap::castInvalidReturns(const msgs::RegisteredFrame& frame, const 
     stats.invalid_ignored = frame.invalid.size();
     return;
   }
-  TrajectoryCursor cursor(frame.sensor_trajectory);
-  for (const msgs::InvalidReturn& r : frame.invalid) {
-    if (r.line >= pattern.lines()) {
-      ++stats.invalid_bad_line;
-      continue;
-    }
-    const TimeNs t = frame.timebase_ns + static_cast<TimeNs>(r.offset_time_ns);
-    const Pose pose = cursor.poseAt(t);
-    const Vec3 direction = (pose.orientation * pattern.direction(t, r.line)).normalized();
-    // Checked against the map as the frame's valid points left it: a net hit in this frame
-    // protects itself from the blind points it causes.
-    if (occupiedAlong(pose.position, pose.position + direction * ic.blind_check_range)) {
-      ++stats.blind_points;
-      continue;
-    }
-    ++stats.infinite_points;
-    infinite_rays_.push_back({pose.position, direction});
-  }
   const Box clip = windowBounds();
-  rays_.clear();
-  for (const InfiniteRay& ray : infinite_rays_) {
-    Ray r{ray.origin, ray.origin + ray.direction * ic.ray_length};
-    if (clipSegmentToBox(r.origin, r.end, clip)) rays_.push_back(r);
-  }
+  // Each member takes a share of the returns. The blind checks only read the map, as the
+  // frame's valid points left it: a net hit in this frame protects itself from the blind points
+  // it causes.
+  team_->run([&](int k) {
+    Lane& lane = lanes_[static_cast<std::size_t>(k)];
+    lane.infinite.clear();
+    lane.rays.clear();
+    TrajectoryCursor cursor(frame.sensor_trajectory);
+    const auto [begin, end] = shareOf(frame.invalid.size(), k, team_->size());
+    for (std::size_t i = begin; i < end; ++i) {
+      const msgs::InvalidReturn& r = frame.invalid[i];
+      if (r.line >= pattern.lines()) {
+        ++lane.counts.invalid_bad_line;
+        continue;
+      }
+      const TimeNs t = frame.timebase_ns + static_cast<TimeNs>(r.offset_time_ns);
+      const Pose pose = cursor.poseAt(t);
+      const Vec3 direction = (pose.orientation * pattern.direction(t, r.line)).normalized();
+      if (occupiedAlong(pose.position, pose.position + direction * ic.blind_check_range)) {
+        ++lane.counts.blind_points;
+        continue;
+      }
+      ++lane.counts.infinite_points;
+      lane.infinite.push_back({pose.position, direction});
+      Ray ray{pose.position, pose.position + direction * ic.ray_length};
+      if (clipSegmentToBox(ray.origin, ray.end, clip)) lane.rays.push_back(ray);
+    }
+  });
+  for (const Lane& lane : lanes_) infinite_rays_.insert(infinite_rays_.end(), lane.infinite.begin(), lane.infinite.end());
   // Only cells the valid points left untouched: each cell changes at most once per frame.
-  castFreeRays(rays_, stats);
+  castFreeRays();
 }
 
-void OccupancyMap::updateFrontierCounts(const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta) {
+void OccupancyMap::updateFrontierCounts(const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta,
+                                        const SlotOwner& owner) {
   auto add = [delta](Cell& c) { c.n_f = static_cast<std::uint8_t>(c.n_f + delta); };
   if (window_.holdsNeighbourhood(idx, offsets.lower(), offsets.upper())) {
     Cell* base = cells_.data() + slot;
-    for (const std::int32_t off : offsets.linear()) add(base[off]);
+    const std::uint32_t row = owner.rowOf(slot);
+    const std::span<const Vec3i> d = offsets.offsets();
+    const std::span<const std::int32_t> linear = offsets.linear();
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      if (owner.ownsRow(row + static_cast<std::uint32_t>(d[i].y()))) add(base[linear[i]]);
+    }
   } else {
-    window_.forEachInWindow(idx, offsets.offsets(), [&](std::uint32_t target) { add(cells_[target]); });
+    window_.forEachInWindow(idx, offsets.offsets(), [&](std::uint32_t target) {
+      if (owner.owns(target)) add(cells_[target]);
+    });
   }
 }
 
-void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta) {
+void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta, const SlotOwner& owner) {
   // Each x-row of the 3 x 3 x 3 block is three consecutive cells. Their N_f bytes change with one
   // 16-byte add per aligned block of four cells the row touches (one, or two where it straddles
   // blocks): 9 to 18 vector adds instead of 27 byte adds. Aligned, so that the updates of
@@ -359,8 +425,12 @@ void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta) {
   const auto delta_byte = static_cast<std::uint8_t>(delta);
   std::array<std::uint8_t, 32> add;
   for (std::size_t i = 0; i < add.size(); ++i) add[i] = kMasks[phase][i] & delta_byte;
-  for (const std::int32_t row : frontier_offsets_.rowStarts()) {
-    auto* block = reinterpret_cast<std::uint8_t*>(cells_.data() + (static_cast<std::int64_t>(slot) + row - phase));
+  const std::uint32_t centre_row = owner.rowOf(slot);
+  const SlotOwner::Share share = owner.shareOfRows(centre_row, -1, 1);
+  if (share == SlotOwner::Share::None) return;
+  for (const CellOffsets::RowStart& row : frontier_offsets_.rowStarts()) {
+    if (share == SlotOwner::Share::Some && !owner.ownsRow(centre_row + static_cast<std::uint32_t>(row.y))) continue;
+    auto* block = reinterpret_cast<std::uint8_t*>(cells_.data() + (static_cast<std::int64_t>(slot) + row.linear - phase));
     for (std::size_t b = 0; b < blocks; ++b) {
       std::array<std::uint8_t, 16> bytes;
       std::memcpy(bytes.data(), block + 16 * b, sizeof(bytes));
@@ -371,45 +441,70 @@ void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta) {
 }
 
 void OccupancyMap::updateCounters(FrameStats& stats) {
+  // Every member goes through all the changes of the frame and updates the counters it owns.
+  // The counters a change updates are requested a few changes ahead, so that their cache misses
+  // overlap.
+  auto forEachChange = [this](auto&& hint, auto&& visit) {
+    constexpr std::size_t kAhead = 4;
+    for (const Lane& from : lanes_) {
+      const std::vector<StateChange>& changes = from.changes;
+      for (std::size_t i = 0; i < changes.size(); ++i) {
+        if (i + kAhead < changes.size()) hint(changes[i + kAhead]);
+        visit(changes[i]);
+      }
+    }
+  };
   Stopwatch stage;
-  // The counters a change updates are requested a few changes ahead, so that their cache
-  // misses overlap.
-  constexpr std::size_t kAhead = 4;
-  for (std::size_t i = 0; i < changes_.size(); ++i) {
-    if (i + kAhead < changes_.size()) {
-      const StateChange& ahead = changes_[i + kAhead];
-      inflation_.prefetch(ahead.slot, ahead.from, ahead.to);
-    }
-    const StateChange& c = changes_[i];
-    const Vec3i idx = window_.indexOfSlot(c.slot);
-    inflation_.apply(window_, idx, c.slot, c.from, c.to);
-    if ((c.from == Occupancy::Unknown) != (c.to == Occupancy::Unknown)) {
-      const int delta = c.from == Occupancy::Unknown ? 1 : -1;
-      for (int axis = 0; axis < 3; ++axis) known_in_layer_[axis][static_cast<std::size_t>(idx[axis] & (window_.size()[axis] - 1))] += delta;
-    }
-  }
+  team_->run([&](int k) {
+    const SlotOwner& owner = lanes_[static_cast<std::size_t>(k)].owner;
+    forEachChange([&](const StateChange& c) { inflation_.prefetch(c.slot, c.from, c.to, owner); },
+                  [&](const StateChange& c) {
+                    inflation_.apply(window_, window_.indexOfSlot(c.slot), c.slot, c.from, c.to, owner);
+                  });
+  });
+  forEachChange([](const StateChange&) {},
+                [this](const StateChange& c) {
+                  if ((c.from == Occupancy::Unknown) == (c.to == Occupancy::Unknown)) return;
+                  const int delta = c.from == Occupancy::Unknown ? 1 : -1;
+                  const Vec3i idx = window_.indexOfSlot(c.slot);
+                  for (int axis = 0; axis < 3; ++axis) {
+                    known_in_layer_[axis][static_cast<std::size_t>(idx[axis] & (window_.size()[axis] - 1))] += delta;
+                  }
+                });
   stats.time.inflation_ms = stage.elapsedMs();
   stage.restart();
   if (frontiers_) {
-    for (std::size_t i = 0; i < changes_.size(); ++i) {
-      if (i + kAhead < changes_.size()) {
-        const Cell* ahead = cells_.data() + changes_[i + kAhead].slot;
-        for (const std::int32_t off : frontier_offsets_.rowStarts()) prefetchForWrite(ahead + off);
-      }
-      const StateChange& c = changes_[i];
-      const int delta = (c.to == Occupancy::Free ? 1 : 0) - (c.from == Occupancy::Free ? 1 : 0);
-      if (delta == 0) continue;
-      const Vec3i idx = window_.indexOfSlot(c.slot);
-      if (window_.holdsNeighbourhood(idx, frontier_offsets_.lower(), frontier_offsets_.upper())) {
-        addToFrontierBlock(c.slot, delta);
-      } else {
-        updateFrontierCounts(frontier_offsets_, idx, c.slot, delta);
-      }
-    }
+    team_->run([&](int k) {
+      const SlotOwner& owner = lanes_[static_cast<std::size_t>(k)].owner;
+      forEachChange(
+          [&](const StateChange& c) {
+            const std::uint32_t row = owner.rowOf(c.slot);
+            const SlotOwner::Share share = owner.shareOfRows(row, -1, 1);
+            if (share == SlotOwner::Share::None) return;
+            for (const CellOffsets::RowStart& start : frontier_offsets_.rowStarts()) {
+              if (share == SlotOwner::Share::All || owner.ownsRow(row + static_cast<std::uint32_t>(start.y))) {
+                prefetchForWrite(cells_.data() + c.slot + start.linear);
+              }
+            }
+          },
+          [&](const StateChange& c) {
+            const int delta = (c.to == Occupancy::Free ? 1 : 0) - (c.from == Occupancy::Free ? 1 : 0);
+            if (delta == 0) return;
+            const Vec3i idx = window_.indexOfSlot(c.slot);
+            if (window_.holdsNeighbourhood(idx, frontier_offsets_.lower(), frontier_offsets_.upper())) {
+              addToFrontierBlock(c.slot, delta, owner);
+            } else {
+              updateFrontierCounts(frontier_offsets_, idx, c.slot, delta, owner);
+            }
+          });
+    });
   }
   stats.time.frontiers_ms = stage.elapsedMs();
-  stats.state_changes = changes_.size();
-  changes_.clear();
+  stats.state_changes = 0;
+  for (Lane& lane : lanes_) {
+    stats.state_changes += lane.changes.size();
+    lane.changes.clear();
+  }
 }
 
 // Queries.

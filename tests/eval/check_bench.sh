@@ -26,7 +26,7 @@ check plan qp_ms_median,qp_ms_p99,qp_iterations_median,qp_oracle_max_rel_obj_err
   "$slopenav" bench plan --json --duration 3 --replays 1 --oracle-every 50
 check lio ate_rmse_m,drift_percent,scan_ms_median,scan_ms_p99,odom_rate_hz,kdtree_total_ms,nanoflann_dynamic_total_ms,kdtree_speedup_vs_nanoflann -- \
   "$slopenav" bench lio --json --max-flight-s 3 --skip-static --kdtree-rounds 30 --kdtree-repetitions 1
-check map frames,points_per_frame,update_ms_median,update_ms_p99,octomap_update_ms_median,speedup_vs_octomap,bytes_per_cell,share_inflation,share_infinite_points,share_frontiers -- \
+check map frames,points_per_frame,update_ms_median,update_ms_p99,octomap_update_ms_median,speedup_vs_octomap,bytes_per_cell,share_inflation,share_infinite_points,share_frontiers,map_threads,update_ms_median_one_thread,speedup_of_the_threads,speedup_vs_octomap_one_thread -- \
   "$slopenav" bench map --json --duration 1
 check sim lidar_points_per_s,raycast_rays_per_s,realtime_factor,realtime_factor_ceiling_raycast_only,coverage_0_1s,coverage_0_5s,coverage_1s -- \
   "$slopenav" bench sim --json --seconds 0.1 --repeats 1

@@ -3,7 +3,7 @@
 //  - every log-odds value of the window equals a plain reference fusion: a dictionary, every
 //    ray walked cell by cell with the exact traversal, sets of hits and misses, blind points
 //    found along the beam, infinite rays after the valid ones. The map's shortcuts (frame
-//    stamps instead of sets, bricks at the free clamp passed over, software pipelining,
+//    stamps instead of sets, bricks at the free clamp passed over, the map's team of threads,
 //    clipping to the window) must not change a single value;
 //  - every counter (N_occ, N_unk, N_f) equals its recomputation from the probability map, with
 //    outside the window Unknown.

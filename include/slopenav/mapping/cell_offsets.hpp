@@ -19,7 +19,13 @@ class CellOffsets {
   /// add a row at once (one SIMD add) instead of cell by cell.
   struct RowChunk {
     std::int32_t linear;
+    std::int32_t y;  ///< the row's offset along y (which member writes it: SlotOwner)
     std::array<std::uint16_t, 8> mask;
+  };
+  /// The first cell of one x-row of the set.
+  struct RowStart {
+    std::int32_t linear;
+    std::int32_t y;
   };
 
   /// The cell itself and every cell whose centre is closer than `radius_cells` (in cells) to
@@ -50,8 +56,9 @@ class CellOffsets {
   /// x-rows of a multiple of 8 cells; a chunk may extend up to 7 cells beyond the set's
   /// x-extent (mask 0 there).
   std::span<const RowChunk> chunks(std::uint32_t phase) const { return chunks_[phase]; }
-  /// Linear offset of the first cell of each chunk (for prefetching a neighbourhood).
-  std::span<const std::int32_t> rowStarts() const { return row_starts_; }
+  /// The first cell of each x-row of the set (for prefetching a neighbourhood, and for
+  /// row-wise updates).
+  std::span<const RowStart> rowStarts() const { return row_starts_; }
   /// The offsets whose component along `axis` equals `value` (|value| <= reach()).
   std::span<const Vec3i> withComponent(int axis, int value) const {
     return by_component_[static_cast<std::size_t>(axis * (2 * reach_ + 1) + value + reach_)];
@@ -63,7 +70,7 @@ class CellOffsets {
   std::vector<Vec3i> offsets_;
   std::vector<std::int32_t> linear_;
   std::array<std::vector<RowChunk>, 8> chunks_;
-  std::vector<std::int32_t> row_starts_;
+  std::vector<RowStart> row_starts_;
   std::vector<std::vector<Vec3i>> by_component_;
   int reach_ = 0;
   Vec3i lower_ = Vec3i::Zero();

@@ -17,6 +17,7 @@
 #include "slopenav/mapping/map_config.hpp"
 #include "slopenav/mapping/map_query.hpp"
 #include "slopenav/mapping/ring_window.hpp"
+#include "slopenav/mapping/slot_owner.hpp"
 
 namespace slopenav::mapping {
 
@@ -34,10 +35,12 @@ class InflationCounters {
   /// Every cell Unknown.
   void resetAll();
 
-  /// Hints that the counters around `slot` will soon be updated (no effect on results).
-  void prefetch(std::uint32_t slot, Occupancy from, Occupancy to) const;
-  /// A cell in the window changed state.
-  void apply(const RingWindow& window, const Vec3i& idx, std::uint32_t slot, Occupancy from, Occupancy to);
+  /// Hints that `owner`'s counters around `slot` will soon be updated (no effect on results).
+  void prefetch(std::uint32_t slot, Occupancy from, Occupancy to, const SlotOwner& owner) const;
+  /// A cell in the window changed state: updates the counters around it that `owner` writes
+  /// (in a parallel stage every member applies every change).
+  void apply(const RingWindow& window, const Vec3i& idx, std::uint32_t slot, Occupancy from, Occupancy to,
+             const SlotOwner& owner);
 
   // Sliding by one slab. The departing cells become "outside", i.e. Unknown; the entering cells
   // start all-Unknown and receive what the known cells near them contribute.
@@ -67,9 +70,9 @@ class InflationCounters {
   static constexpr std::size_t kPadding = 64;
 
   static void scatter(const RingWindow& window, HugePageVector<std::uint16_t>& counters, const CellOffsets& offsets,
-                      const Vec3i& idx, std::uint32_t slot, int delta);
+                      const Vec3i& idx, std::uint32_t slot, int delta, const SlotOwner& owner);
   static void addInWindow(const RingWindow& window, HugePageVector<std::uint16_t>& counters,
-                          std::span<const Vec3i> offsets, const Vec3i& idx, int delta);
+                          std::span<const Vec3i> offsets, const Vec3i& idx, int delta, const SlotOwner& owner);
 
   bool unknown_inflation_;
   CellOffsets occupied_offsets_;

@@ -78,6 +78,10 @@ struct ConfigViolation {
 
 struct MapConfig {
   double resolution = 0.1;  ///< cell side, m
+  /// Threads that update the map: the caller and threads - 1 of the map's own. A power of two,
+  /// at most 8 and at most the window's y side / 4. The map after a frame does not depend on it
+  /// (the members write disjoint cells); the update time does.
+  int threads = 2;
   WindowConfig window;
   ProbabilityConfig probability;
   RayConfig rays;

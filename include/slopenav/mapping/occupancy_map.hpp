@@ -13,19 +13,25 @@
 //     near-range blind point and is discarded, otherwise it is an infinite point and is cast as
 //     a free ray, which updates only cells the frame has not updated yet;
 //  4. the state changes of the frame update N_occ / N_unk, then N_f.
-// Not thread-safe by itself: single-threaded stepping, or the SharedMap wrapper.
+// Each stage runs on the map's own team of `threads` members (MapConfig::threads): the rays are
+// shared out among them, and each writes only the cells it owns (SlotOwner), so the map after a
+// frame is the same whatever the number of threads.
+// Not thread-safe for its callers: single-threaded stepping, or the SharedMap wrapper.
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "slopenav/common/huge_page_allocator.hpp"
+#include "slopenav/common/task_team.hpp"
 #include "slopenav/mapping/frame_stats.hpp"
 #include "slopenav/mapping/log_odds.hpp"
 #include "slopenav/mapping/map_config.hpp"
 #include "slopenav/mapping/map_query.hpp"
 #include "slopenav/mapping/ring_window.hpp"
 #include "slopenav/mapping/inflation_counters.hpp"
+#include "slopenav/mapping/slot_owner.hpp"
 #include "slopenav/msgs/beam_pattern.hpp"
 #include "slopenav/msgs/registered_frame.hpp"
 
@@ -113,6 +119,18 @@ class OccupancyMap final : public MapQuery {
     Occupancy from;
     Occupancy to;
   };
+  // What one member of the team works on and produces in the stages of a frame.
+  struct Lane {
+    SlotOwner owner;                  // the cells this member writes
+    std::vector<Ray> rays;            // the rays this member walks
+    // Per owner, the slots of the hit cells of this member's points and of the cells its rays
+    // cross: written by this member, then read by the owner.
+    std::vector<std::vector<std::uint32_t>> hits;
+    std::vector<std::vector<std::uint32_t>> crossed;
+    std::vector<StateChange> changes;  // of the cells this member updated
+    std::vector<InfiniteRay> infinite;
+    FrameStats counts;                // the counts of its share (no times)
+  };
 
   // Sliding (map_sliding.cpp).
   void followSensor(const Vec3& sensor_position, FrameStats& stats);
@@ -120,22 +138,28 @@ class OccupancyMap final : public MapQuery {
 
   // One frame (occupancy_map.cpp).
   void beginFrame();
-  void castValidPoints(const msgs::RegisteredFrame& frame, FrameStats& stats);
+  void castValidPoints(const msgs::RegisteredFrame& frame);
   void castInvalidReturns(const msgs::RegisteredFrame& frame, const msgs::BeamPattern& pattern, FrameStats& stats);
   bool occupiedAlong(Vec3 a, Vec3 b) const;
-  /// The first update of a cell in this frame (the caller checks the stamp).
-  void update(Cell& cell, std::uint32_t slot, bool hit, FrameStats& stats);
+  /// The first update of a cell in this frame (the caller checks the stamp), by its owner.
+  void update(Cell& cell, std::uint32_t slot, bool hit, Lane& lane);
   /// True when no cell of the slot brick can change under a miss in this frame.
   bool brickSettled(std::uint32_t brick_slot) const {
     return settled_cells_[brick_slot] == kCellsPerBrick;
   }
-  /// One miss for every cell of the (clipped) rays that this frame has not updated yet.
-  void castFreeRays(std::span<const Ray> rays, FrameStats& stats);
-  void collectRayCells(const Ray& ray, std::vector<std::uint32_t>& slots, FrameStats& stats) const;
+  /// One miss for every cell of the lanes' (clipped) rays that this frame has not updated yet.
+  void castFreeRays();
+  /// Appends the cells `ray` crosses, except in settled bricks, to lane.crossed by owner.
+  void collectRayCells(const Ray& ray, Lane& lane) const;
+  /// One miss for each of `slots` (owned by the lane) that is not settled.
+  void applyMisses(std::span<const std::uint32_t> slots, Lane& lane);
   void updateCounters(FrameStats& stats);
-  void updateFrontierCounts(const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta);
-  /// N_f += delta over the 3 x 3 x 3 block around a cell whose block holdsNeighbourhood.
-  void addToFrontierBlock(std::uint32_t slot, int delta);
+  /// N_f += delta over the owner's cells among idx + offsets.
+  void updateFrontierCounts(const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta,
+                            const SlotOwner& owner = {});
+  /// N_f += delta over the owner's cells of the 3 x 3 x 3 block around a cell whose block
+  /// holdsNeighbourhood.
+  void addToFrontierBlock(std::uint32_t slot, int delta, const SlotOwner& owner);
 
   bool frontierAt(std::uint32_t slot, Occupancy state) const;
   /// Appends the centres of the cells overlapping `box` for which keep(slot, state).
@@ -166,10 +190,10 @@ class OccupancyMap final : public MapQuery {
   std::uint32_t stamp_sweep_position_ = 0;
   TimeNs last_update_stamp_ = 0;
 
-  // Per-frame scratch, kept to avoid allocating in the update.
-  std::vector<Ray> rays_;
-  std::vector<std::uint32_t> ray_cells_[2];
-  std::vector<StateChange> changes_;
+  // The team that runs the stages of a frame (a unique_ptr keeps the map movable), and one
+  // lane per member, kept to avoid allocating in the update.
+  std::unique_ptr<TaskTeam> team_;
+  std::vector<Lane> lanes_;
   std::vector<InfiniteRay> infinite_rays_;
 };
 

@@ -20,6 +20,7 @@ class BeamPattern {
   /// Number of laser lines; a return's line is in [0, lines()).
   virtual int lines() const = 0;
   /// Unit direction, sensor frame, of the beam of `line` fired at time t (the shared clock).
+  /// Called from several threads at once (the map's team), so it must not change any state.
   virtual Vec3 direction(TimeNs t, int line) const = 0;
 };
 
