@@ -42,25 +42,30 @@ CellOffsets::CellOffsets(std::vector<Vec3i> offsets, const RingWindow& window) :
     lower_ = lower_.cwiseMin(d);
     upper_ = upper_.cwiseMax(d);
   }
-  // Offsets are generated z-major, so the linear offsets increase: the scatter walks memory
-  // forward.
+  // Sorted by linear offset, so that a scatter walks memory forward.
+  auto linearOf = [&window](const Vec3i& d) {
+    return d.x() * window.stride(0) + d.y() * window.stride(1) + d.z() * window.stride(2);
+  };
+  std::sort(offsets_.begin(), offsets_.end(), [&](const Vec3i& a, const Vec3i& b) { return linearOf(a) < linearOf(b); });
   linear_.reserve(offsets_.size());
-  for (const Vec3i& d : offsets_) {
-    linear_.push_back(d.x() * window.stride(0) + d.y() * window.stride(1) + d.z() * window.stride(2));
-  }
-  // Chunks, per x-phase of the centre: per (dy, dz) row, the aligned 8-cell blocks it touches.
-  for (int z = lower_.z(); z <= upper_.z(); ++z)
-    for (int y = lower_.y(); y <= upper_.y(); ++y) {
-      const std::int32_t row = y * window.stride(1) + z * window.stride(2);
+  for (const Vec3i& d : offsets_) linear_.push_back(linearOf(d));
+  // Chunks, per phase of the centre along the row axis: per row (the offsets that differ only
+  // along that axis), the aligned 8-cell blocks it touches.
+  constexpr int kRow = RingWindow::kRowAxis;
+  constexpr int kMiddle = RingWindow::kMiddleAxis;
+  constexpr int kSlow = RingWindow::kSlowAxis;
+  for (int slow = lower_[kSlow]; slow <= upper_[kSlow]; ++slow)
+    for (int middle = lower_[kMiddle]; middle <= upper_[kMiddle]; ++middle) {
+      const std::int32_t row = middle * window.stride(kMiddle) + slow * window.stride(kSlow);
       bool row_used = false;
       for (std::uint32_t phase = 0; phase < 8; ++phase) {
         const int p = static_cast<int>(phase);
-        for (int block = (lower_.x() + p - 7) / 8 - 1; block * 8 <= upper_.x() + p; ++block) {
-          RowChunk chunk{block * 8 + row, y, {}};
+        for (int block = (lower_[kRow] + p - 7) / 8 - 1; block * 8 <= upper_[kRow] + p; ++block) {
+          RowChunk chunk{block * 8 + row, slow, {}};
           bool any = false;
           for (const Vec3i& d : offsets_) {
-            const int lane = d.x() + p - block * 8;
-            if (d.y() == y && d.z() == z && lane >= 0 && lane < 8) {
+            const int lane = d[kRow] + p - block * 8;
+            if (d[kMiddle] == middle && d[kSlow] == slow && lane >= 0 && lane < 8) {
               chunk.mask[static_cast<std::size_t>(lane)] = 1;
               any = true;
             }
@@ -69,7 +74,7 @@ CellOffsets::CellOffsets(std::vector<Vec3i> offsets, const RingWindow& window) :
           row_used = row_used || any;
         }
       }
-      if (row_used) row_starts_.push_back({lower_.x() + row, y});
+      if (row_used) row_starts_.push_back({lower_[kRow] + row, slow});
     }
   const int values = 2 * reach_ + 1;
   by_component_.resize(static_cast<std::size_t>(3 * values));

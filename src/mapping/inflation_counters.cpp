@@ -32,19 +32,19 @@ void InflationCounters::resetAll() {
 void InflationCounters::scatter(const RingWindow& window, HugePageVector<std::uint16_t>& counters,
                                 const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta,
                                 const SlotOwner& owner) {
-  if (window.size().x() % 8 == 0 && window.holdsNeighbourhood(idx, offsets.lower(), offsets.upper())) {
+  if (window.size()[RingWindow::kRowAxis] % 8 == 0 && window.holdsNeighbourhood(idx, offsets.lower(), offsets.upper())) {
     // Fast path (most cells): the whole neighbourhood is in the window and does not wrap, so
-    // each x-row of it is one or two aligned blocks of eight counters, one vector add each.
+    // each row of it is one or two aligned blocks of eight counters, one vector add each.
     // (Copies in and out of locals let the compiler use one SIMD add: the counters and the
     // masks have the same type and might otherwise alias.)
     // In a parallel stage, only the owner's rows (most neighbourhoods lie in one stripe).
-    const std::uint32_t centre_row = owner.rowOf(slot);
-    const SlotOwner::Share share = owner.shareOfRows(centre_row, offsets.lower().y(), offsets.upper().y());
+    const std::uint32_t centre_layer = owner.layerOf(slot);
+    const SlotOwner::Share share = owner.shareOfLayers(centre_layer, offsets.lower().y(), offsets.upper().y());
     if (share == SlotOwner::Share::None) return;
     const std::uint32_t phase = slot & 7;
     std::uint16_t* base = counters.data() + kPadding + slot - phase;
     for (const CellOffsets::RowChunk& chunk : offsets.chunks(phase)) {
-      if (share == SlotOwner::Share::Some && !owner.ownsRow(centre_row + static_cast<std::uint32_t>(chunk.y))) continue;
+      if (share == SlotOwner::Share::Some && !owner.ownsLayer(centre_layer + static_cast<std::uint32_t>(chunk.y))) continue;
       std::uint16_t* p = base + chunk.linear;
       std::array<std::uint16_t, 8> row, mask;
       std::memcpy(row.data(), p, sizeof(row));
@@ -74,12 +74,12 @@ void InflationCounters::addInWindow(const RingWindow& window, HugePageVector<std
 void InflationCounters::prefetch(std::uint32_t slot, Occupancy from, Occupancy to, const SlotOwner& owner) const {
   // Only the rows this member writes: a hint for another member's row would pull its cache line
   // away from the core that writes it.
-  const std::uint32_t row = owner.rowOf(slot);
+  const std::uint32_t layer = owner.layerOf(slot);
   auto hint = [&](const HugePageVector<std::uint16_t>& counters, const CellOffsets& offsets) {
-    const SlotOwner::Share share = owner.shareOfRows(row, offsets.lower().y(), offsets.upper().y());
+    const SlotOwner::Share share = owner.shareOfLayers(layer, offsets.lower().y(), offsets.upper().y());
     if (share == SlotOwner::Share::None) return;
     for (const CellOffsets::RowStart& start : offsets.rowStarts()) {
-      if (share == SlotOwner::Share::All || owner.ownsRow(row + static_cast<std::uint32_t>(start.y))) {
+      if (share == SlotOwner::Share::All || owner.ownsLayer(layer + static_cast<std::uint32_t>(start.y))) {
         prefetchForWrite(counters.data() + kPadding + slot + start.linear);
       }
     }
@@ -98,13 +98,11 @@ void InflationCounters::apply(const RingWindow& window, const Vec3i& idx, std::u
 }
 
 void InflationCounters::forgetDeparting(const RingWindow& window, const Vec3i& idx, std::uint32_t slot, Occupancy state,
-                                        int axis, int interior_sign) {
+                                        int axis, int interior_sign, const SlotOwner& owner) {
   const std::size_t side = static_cast<std::size_t>(2 * axis + (interior_sign > 0 ? 1 : 0));
-  // Sliding runs on one thread, which writes every counter.
-  const SlotOwner all;
-  if (state == Occupancy::Occupied) scatter(window, n_occ_, occupied_beyond_slab_[side], idx, slot, -1, all);
+  if (state == Occupancy::Occupied) scatter(window, n_occ_, occupied_beyond_slab_[side], idx, slot, -1, owner);
   if (unknown_inflation_ && state != Occupancy::Unknown) {
-    scatter(window, n_unk_, unknown_beyond_slab_[side], idx, slot, +1, all);
+    scatter(window, n_unk_, unknown_beyond_slab_[side], idx, slot, +1, owner);
   }
 }
 
@@ -119,12 +117,12 @@ void InflationCounters::prefetchEntering(std::uint32_t slot) const {
 }
 
 void InflationCounters::addToEnteringSlab(const RingWindow& window, const Vec3i& idx, Occupancy state, int axis,
-                                          int slab_coordinate) {
+                                          int slab_coordinate, const SlotOwner& owner) {
   if (state == Occupancy::Unknown) return;
   const int component = slab_coordinate - idx[axis];
   auto addOver = [&](HugePageVector<std::uint16_t>& counters, const CellOffsets& offsets, int delta) {
     if (std::abs(component) <= offsets.reach()) {
-      addInWindow(window, counters, offsets.withComponent(axis, component), idx, delta, SlotOwner{});
+      addInWindow(window, counters, offsets.withComponent(axis, component), idx, delta, owner);
     }
   };
   if (state == Occupancy::Occupied) addOver(n_occ_, occupied_offsets_, +1);

@@ -390,11 +390,11 @@ void OccupancyMap::updateFrontierCounts(const CellOffsets& offsets, const Vec3i&
   auto add = [delta](Cell& c) { c.n_f = static_cast<std::uint8_t>(c.n_f + delta); };
   if (window_.holdsNeighbourhood(idx, offsets.lower(), offsets.upper())) {
     Cell* base = cells_.data() + slot;
-    const std::uint32_t row = owner.rowOf(slot);
+    const std::uint32_t layer = owner.layerOf(slot);
     const std::span<const Vec3i> d = offsets.offsets();
     const std::span<const std::int32_t> linear = offsets.linear();
     for (std::size_t i = 0; i < d.size(); ++i) {
-      if (owner.ownsRow(row + static_cast<std::uint32_t>(d[i].y()))) add(base[linear[i]]);
+      if (owner.ownsLayer(layer + static_cast<std::uint32_t>(d[i].y()))) add(base[linear[i]]);
     }
   } else {
     window_.forEachInWindow(idx, offsets.offsets(), [&](std::uint32_t target) {
@@ -404,7 +404,7 @@ void OccupancyMap::updateFrontierCounts(const CellOffsets& offsets, const Vec3i&
 }
 
 void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta, const SlotOwner& owner) {
-  // Each x-row of the 3 x 3 x 3 block is three consecutive cells. Their N_f bytes change with one
+  // Each row (along RingWindow::kRowAxis) of the 3 x 3 x 3 block is three consecutive cells. Their N_f bytes change with one
   // 16-byte add per aligned block of four cells the row touches (one, or two where it straddles
   // blocks): 9 to 18 vector adds instead of 27 byte adds. Aligned, so that the updates of
   // neighbouring changes hit identical blocks (a partly overlapping one would stall on store
@@ -417,7 +417,7 @@ void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta, const SlotO
       for (std::size_t i = 0; i < 3; ++i) masks[phase][(phase + i) * sizeof(Cell) + offsetof(Cell, n_f)] = 0xff;
     return masks;
   }();
-  // Rows start at dx = -1 and x-rows hold a multiple of 4 cells (window sides are powers of two
+  // Rows start at -1 along the row axis and hold a multiple of 4 cells (window sides are powers of two
   // >= 4): every row has the same phase.
   const std::uint32_t phase = (slot - 1) & (kCellsPerBlock - 1);
   const std::size_t blocks = phase + 3 > kCellsPerBlock ? 2 : 1;
@@ -425,11 +425,11 @@ void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta, const SlotO
   const auto delta_byte = static_cast<std::uint8_t>(delta);
   std::array<std::uint8_t, 32> add;
   for (std::size_t i = 0; i < add.size(); ++i) add[i] = kMasks[phase][i] & delta_byte;
-  const std::uint32_t centre_row = owner.rowOf(slot);
-  const SlotOwner::Share share = owner.shareOfRows(centre_row, -1, 1);
+  const std::uint32_t centre_layer = owner.layerOf(slot);
+  const SlotOwner::Share share = owner.shareOfLayers(centre_layer, -1, 1);
   if (share == SlotOwner::Share::None) return;
   for (const CellOffsets::RowStart& row : frontier_offsets_.rowStarts()) {
-    if (share == SlotOwner::Share::Some && !owner.ownsRow(centre_row + static_cast<std::uint32_t>(row.y))) continue;
+    if (share == SlotOwner::Share::Some && !owner.ownsLayer(centre_layer + static_cast<std::uint32_t>(row.y))) continue;
     auto* block = reinterpret_cast<std::uint8_t*>(cells_.data() + (static_cast<std::int64_t>(slot) + row.linear - phase));
     for (std::size_t b = 0; b < blocks; ++b) {
       std::array<std::uint8_t, 16> bytes;
@@ -478,11 +478,11 @@ void OccupancyMap::updateCounters(FrameStats& stats) {
       const SlotOwner& owner = lanes_[static_cast<std::size_t>(k)].owner;
       forEachChange(
           [&](const StateChange& c) {
-            const std::uint32_t row = owner.rowOf(c.slot);
-            const SlotOwner::Share share = owner.shareOfRows(row, -1, 1);
+            const std::uint32_t layer = owner.layerOf(c.slot);
+            const SlotOwner::Share share = owner.shareOfLayers(layer, -1, 1);
             if (share == SlotOwner::Share::None) return;
             for (const CellOffsets::RowStart& start : frontier_offsets_.rowStarts()) {
-              if (share == SlotOwner::Share::All || owner.ownsRow(row + static_cast<std::uint32_t>(start.y))) {
+              if (share == SlotOwner::Share::All || owner.ownsLayer(layer + static_cast<std::uint32_t>(start.y))) {
                 prefetchForWrite(cells_.data() + c.slot + start.linear);
               }
             }

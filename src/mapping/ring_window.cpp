@@ -19,13 +19,13 @@ RingWindow::RingWindow(const Vec3i& size_cells) : size_(size_cells) {
   }
   if (cells > (std::uint64_t{1} << 30)) throw std::invalid_argument("window of more than 2^30 cells");
   cell_count_ = static_cast<std::uint32_t>(cells);
-  shift_y_ = std::countr_zero(static_cast<unsigned>(size_.x()));
-  shift_z_ = shift_y_ + std::countr_zero(static_cast<unsigned>(size_.y()));
-  brick_shift_y_ = shift_y_ - kBrickShift;
-  brick_shift_z_ = shift_z_ - 2 * kBrickShift;
-  stride_[0] = 1;
-  stride_[1] = size_.x();
-  stride_[2] = size_.x() * size_.y();
+  shift_x_ = std::countr_zero(static_cast<unsigned>(size_.z()));
+  shift_y_ = shift_x_ + std::countr_zero(static_cast<unsigned>(size_.x()));
+  brick_shift_x_ = shift_x_ - kBrickShift;
+  brick_shift_y_ = shift_y_ - 2 * kBrickShift;
+  stride_[2] = 1;
+  stride_[0] = size_.z();
+  stride_[1] = size_.z() * size_.x();
 }
 
 Box RingWindow::bounds(double resolution) const {

@@ -150,7 +150,7 @@ TEST(CellOffsets, BallIsStrictlyInsideTheRadiusAsInThePaperFigure) {
     EXPECT_EQ(a, e) << r;
     for (std::size_t i = 0; i < ball.size(); ++i) {
       const Vec3i& d = ball.offsets()[i];
-      EXPECT_EQ(ball.linear()[i], d.x() + 64 * d.y() + 64 * 64 * d.z());
+      EXPECT_EQ(ball.linear()[i], d.z() + 64 * d.x() + 64 * 64 * d.y());
     }
   }
   EXPECT_EQ(CellOffsets::block27(w).size(), 27u);

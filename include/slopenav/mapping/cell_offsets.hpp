@@ -14,15 +14,15 @@ namespace slopenav::mapping {
 
 class CellOffsets {
  public:
-  /// Eight consecutive cells of an x-row, starting at a linear offset; mask[i] is 1 where the
-  /// i-th of them belongs to the set. The set is the union of its chunks, which lets a scatter
-  /// add a row at once (one SIMD add) instead of cell by cell.
+  /// Eight consecutive cells of a row (RingWindow::kRowAxis), starting at a linear offset;
+  /// mask[i] is 1 where the i-th of them belongs to the set. The set is the union of its chunks,
+  /// which lets a scatter add a row at once (one SIMD add) instead of cell by cell.
   struct RowChunk {
     std::int32_t linear;
-    std::int32_t y;  ///< the row's offset along y (which member writes it: SlotOwner)
+    std::int32_t y;  ///< the row's offset along y, the slow axis (which member writes it: SlotOwner)
     std::array<std::uint16_t, 8> mask;
   };
-  /// The first cell of one x-row of the set.
+  /// The first cell of one row of the set.
   struct RowStart {
     std::int32_t linear;
     std::int32_t y;
@@ -49,12 +49,12 @@ class CellOffsets {
   /// The same offsets as linear slot differences, valid where
   /// RingWindow::holdsNeighbourhood(idx, lower(), upper()).
   std::span<const std::int32_t> linear() const { return linear_; }
-  /// The chunks covering the set around a cell whose slot has x-phase `phase` (= slot % 8),
+  /// The chunks covering the set around a cell whose slot has row phase `phase` (= slot % 8),
   /// relative to slot - phase: every chunk starts on a multiple of 8 cells, so the scatters of
   /// neighbouring cells update identical 8-cell blocks (a partly overlapping unaligned update
   /// would stall on store forwarding). Valid where holdsNeighbourhood as for linear(), with
-  /// x-rows of a multiple of 8 cells; a chunk may extend up to 7 cells beyond the set's
-  /// x-extent (mask 0 there).
+  /// rows of a multiple of 8 cells; a chunk may extend up to 7 cells beyond the set's
+  /// extent along the row (mask 0 there).
   std::span<const RowChunk> chunks(std::uint32_t phase) const { return chunks_[phase]; }
   /// The first cell of each x-row of the set (for prefetching a neighbourhood, and for
   /// row-wise updates).

@@ -46,15 +46,17 @@ class InflationCounters {
   // start all-Unknown and receive what the known cells near them contribute.
   /// `idx` (state `state`), still in the window, is about to leave it with its slab: withdraws
   /// its contributions from the cells on the interior side (sign along `axis`) of the slab.
+  /// Only the owner's cells change.
   void forgetDeparting(const RingWindow& window, const Vec3i& idx, std::uint32_t slot, Occupancy state, int axis,
-                       int interior_sign);
+                       int interior_sign, const SlotOwner& owner);
   /// The counters of a cell entering the window (Unknown), before its known neighbours are added.
   void resetEntering(std::uint32_t slot);
   /// Hints that resetEntering(slot) will soon run (no effect on results).
   void prefetchEntering(std::uint32_t slot) const;
   /// Adds what the known cell `idx` (state `state`) contributes to the cells of the entering
-  /// slab at world coordinate `slab_coordinate` along `axis`.
-  void addToEnteringSlab(const RingWindow& window, const Vec3i& idx, Occupancy state, int axis, int slab_coordinate);
+  /// slab at world coordinate `slab_coordinate` along `axis`; only the owner's cells change.
+  void addToEnteringSlab(const RingWindow& window, const Vec3i& idx, Occupancy state, int axis, int slab_coordinate,
+                         const SlotOwner& owner);
 
   std::uint16_t occupiedCount(std::uint32_t slot) const { return n_occ_[kPadding + slot]; }
   std::uint16_t unknownCount(std::uint32_t slot) const { return unknown_inflation_ ? n_unk_[kPadding + slot] : 0; }

@@ -119,6 +119,12 @@ class OccupancyMap final : public MapQuery {
     Occupancy from;
     Occupancy to;
   };
+  // A known cell of a slab, noted in a stage of sliding.
+  struct KnownCell {
+    Vec3i idx;
+    std::uint32_t slot;
+    Occupancy state;
+  };
   // What one member of the team works on and produces in the stages of a frame.
   struct Lane {
     SlotOwner owner;                  // the cells this member writes
@@ -129,6 +135,7 @@ class OccupancyMap final : public MapQuery {
     std::vector<std::vector<std::uint32_t>> crossed;
     std::vector<StateChange> changes;  // of the cells this member updated
     std::vector<InfiniteRay> infinite;
+    std::vector<KnownCell> known;      // its known cells of the slab being slid
     FrameStats counts;                // the counts of its share (no times)
   };
 

@@ -7,7 +7,10 @@
 // and a slot is reused by exactly one world index at a time. Every access checks contains()
 // first, so a query outside the window never aliases the cell that now lives in its slot.
 //
-// Slot layout: x fastest, then y, then z (x-rows are contiguous in memory).
+// Slot layout: z fastest, then x, then y (z-rows are contiguous in memory). Sliding the window
+// horizontally (the common slide) resets a slab of whole z-rows, a few cache lines per row instead
+// of one line per cell; the beams towards the sky step mostly along z; and y, the slowest axis, cuts
+// the window into contiguous blocks of memory, the stripes of the team's members (SlotOwner).
 
 #include <cstdint>
 
@@ -31,7 +34,12 @@ class RingWindow {
   void centerOn(const Vec3i& center) { origin_ = center - size_ / 2; }
 
   std::uint32_t cellCount() const { return cell_count_; }
-  /// Distance in slots between neighbours along an axis (1, size.x, size.x * size.y).
+  /// The axes from the fastest to the slowest in the slot layout.
+  static constexpr int kRowAxis = 2;
+  static constexpr int kMiddleAxis = 0;
+  static constexpr int kSlowAxis = 1;
+  /// Distance in slots between neighbours along an axis (size.z * size.x along y, size.z along x,
+  /// 1 along z).
   std::int32_t stride(int axis) const { return stride_[axis]; }
 
   bool contains(const Vec3i& idx) const {
@@ -42,16 +50,16 @@ class RingWindow {
 
   /// Slot of a world index (meaningful only when contains(idx)).
   std::uint32_t slotOf(const Vec3i& idx) const {
-    return static_cast<std::uint32_t>(idx.x() & mask_.x()) |
-           (static_cast<std::uint32_t>(idx.y() & mask_.y()) << shift_y_) |
-           (static_cast<std::uint32_t>(idx.z() & mask_.z()) << shift_z_);
+    return static_cast<std::uint32_t>(idx.z() & mask_.z()) |
+           (static_cast<std::uint32_t>(idx.x() & mask_.x()) << shift_x_) |
+           (static_cast<std::uint32_t>(idx.y() & mask_.y()) << shift_y_);
   }
 
   /// World index currently held by a slot.
   Vec3i indexOfSlot(std::uint32_t slot) const {
-    const Vec3i s(static_cast<int>(slot & static_cast<std::uint32_t>(mask_.x())),
-                  static_cast<int>((slot >> shift_y_) & static_cast<std::uint32_t>(mask_.y())),
-                  static_cast<int>((slot >> shift_z_) & static_cast<std::uint32_t>(mask_.z())));
+    const Vec3i s(static_cast<int>((slot >> shift_x_) & static_cast<std::uint32_t>(mask_.x())),
+                  static_cast<int>(slot >> shift_y_),
+                  static_cast<int>(slot & static_cast<std::uint32_t>(mask_.z())));
     return {origin_.x() + ((s.x() - origin_.x()) & mask_.x()), origin_.y() + ((s.y() - origin_.y()) & mask_.y()),
             origin_.z() + ((s.z() - origin_.z()) & mask_.z())};
   }
@@ -87,15 +95,15 @@ class RingWindow {
   std::uint32_t brickCount() const { return cell_count_ >> (3 * kBrickShift); }
   /// Slot brick of a cell's slot.
   std::uint32_t brickOfSlot(std::uint32_t slot) const {
-    return ((slot & static_cast<std::uint32_t>(mask_.x())) >> kBrickShift) |
-           ((((slot >> shift_y_) & static_cast<std::uint32_t>(mask_.y())) >> kBrickShift) << brick_shift_y_) |
-           (((slot >> shift_z_) >> kBrickShift) << brick_shift_z_);
+    return ((slot & static_cast<std::uint32_t>(mask_.z())) >> kBrickShift) |
+           ((((slot >> shift_x_) & static_cast<std::uint32_t>(mask_.x())) >> kBrickShift) << brick_shift_x_) |
+           (((slot >> shift_y_) >> kBrickShift) << brick_shift_y_);
   }
   /// Slot brick of a world brick index (meaningful when the brick overlaps the window).
   std::uint32_t brickSlotOf(const Vec3i& brick) const {
-    return static_cast<std::uint32_t>(brick.x() & (mask_.x() >> kBrickShift)) |
-           (static_cast<std::uint32_t>(brick.y() & (mask_.y() >> kBrickShift)) << brick_shift_y_) |
-           (static_cast<std::uint32_t>(brick.z() & (mask_.z() >> kBrickShift)) << brick_shift_z_);
+    return static_cast<std::uint32_t>(brick.z() & (mask_.z() >> kBrickShift)) |
+           (static_cast<std::uint32_t>(brick.x() & (mask_.x() >> kBrickShift)) << brick_shift_x_) |
+           (static_cast<std::uint32_t>(brick.y() & (mask_.y() >> kBrickShift)) << brick_shift_y_);
   }
 
   /// World-frame box covered by the window.
@@ -105,8 +113,8 @@ class RingWindow {
   Vec3i size_;
   Vec3i mask_;
   Vec3i origin_ = Vec3i::Zero();
-  int shift_y_, shift_z_;
-  int brick_shift_y_, brick_shift_z_;
+  int shift_x_, shift_y_;
+  int brick_shift_x_, brick_shift_y_;
   std::int32_t stride_[3];
   std::uint32_t cell_count_;
 };
