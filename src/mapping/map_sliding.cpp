@@ -41,12 +41,13 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   const int second = 3 - axis - first;
   const int inner = window_.stride(first) < window_.stride(second) ? first : second;
   const int outer = 3 - axis - inner;
-  // Visits the owner's cells of a slab. Memory hints: `ahead(slot)` is called for the cell
-  // kAhead steps further along the slab's rows. A slab across z-rows (a vertical slide) touches
-  // one cache line per cell and array, which the hardware does not fetch ahead by itself
+  // Visits the owner's cells of a slab. Memory hints: a slab across z-rows (a vertical slide)
+  // touches one cache line per cell and array, which the hardware does not fetch ahead by itself,
+  // so there `ahead(slot)` is called for the cell kAhead steps further along the slab's rows
   // (measured: the slide of such a slab took ~40 % less time with the hints, docs/mapping.md,
-  // round 5).
+  // round 5). A slab of whole z-rows is read in order and needs none.
   constexpr int kAhead = 16;
+  const bool hints = window_.stride(inner) > 1;
   auto forEachInSlab = [&](int coordinate, const SlotOwner& owner, auto&& visit, auto&& ahead) {
     Vec3i idx;
     idx[axis] = coordinate;
@@ -59,9 +60,11 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
         if (!owner.owns(slot)) continue;
         // Near a row's end `next` wraps onto a slot of the slab already visited: a wasted
         // hint, never a wrong one.
-        Vec3i next = idx;
-        next[inner] += kAhead;
-        if (const std::uint32_t next_slot = window_.slotOf(next); owner.owns(next_slot)) ahead(next_slot);
+        if (hints) {
+          Vec3i next = idx;
+          next[inner] += kAhead;
+          if (const std::uint32_t next_slot = window_.slotOf(next); owner.owns(next_slot)) ahead(next_slot);
+        }
         visit(idx, slot);
       }
     }
@@ -69,15 +72,9 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   auto knownIn = [&](int coordinate) -> std::int32_t& {
     return known_in_layer_[axis][static_cast<std::size_t>(coordinate & (side - 1))];
   };
-  // The counters a noted cell updates are requested a few cells ahead (no effect on results).
-  auto forEachNoted = [&](auto&& hint, auto&& visit) {
-    constexpr std::size_t kAheadNoted = 4;
-    for (const Lane& lane : lanes_) {
-      for (std::size_t i = 0; i < lane.known.size(); ++i) {
-        if (i + kAheadNoted < lane.known.size()) hint(lane.known[i + kAheadNoted]);
-        visit(lane.known[i]);
-      }
-    }
+  auto forEachNoted = [&](auto&& visit) {
+    for (const Lane& lane : lanes_)
+      for (const KnownCell& c : lane.known) visit(c);
   };
   const int reach = std::max({inflation_.occupiedOffsets().reach(),
                               inflation_.unknownInflation() ? inflation_.unknownOffsets().reach() : 0, frontiers_ ? 1 : 0});
@@ -117,15 +114,14 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   if (any_known) {
     team_->run([&](int k) {
       const SlotOwner& owner = lanes_[static_cast<std::size_t>(k)].owner;
-      forEachNoted([&](const KnownCell& c) { inflation_.prefetch(c.slot, c.state, Occupancy::Unknown, owner); },
-                   [&](const KnownCell& c) {
+      forEachNoted([&](const KnownCell& c) {
         inflation_.forgetDeparting(window_, c.idx, c.slot, c.state, axis, direction, owner);
         if (frontiers_ && c.state == Occupancy::Free) {
           updateFrontierCounts(frontier_beyond_slab_[interior_side], c.idx, c.slot, -1, owner);
         }
       });
     });
-    forEachNoted([](const KnownCell&) {}, [&](const KnownCell& c) {
+    forEachNoted([&](const KnownCell& c) {
       for (const int other : {inner, outer}) --known_in_layer_[other][static_cast<std::size_t>(c.idx[other] & (window_.size()[other] - 1))];
     });
   }
@@ -161,7 +157,7 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   team_->run([&](int k) {
     const SlotOwner& owner = lanes_[static_cast<std::size_t>(k)].owner;
     const std::span<const Vec3i> beside = frontier_offsets_.withComponent(axis, direction);
-    forEachNoted([](const KnownCell&) {}, [&](const KnownCell& c) {
+    forEachNoted([&](const KnownCell& c) {
       inflation_.addToEnteringSlab(window_, c.idx, c.state, axis, entering, owner);
       if (frontiers_ && c.idx[axis] == entering - direction && c.state == Occupancy::Free) {
         window_.forEachInWindow(c.idx, beside, [&](std::uint32_t target) {
