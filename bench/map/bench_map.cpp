@@ -28,6 +28,7 @@ struct BenchMapOptions {
   std::int64_t seed = -1;  // -1: the source's own seed
   bool no_octomap = false;
   int threads = 0;  // 0: the map configuration's
+  std::string frames_csv;
 };
 
 void runBenchMap(const BenchMapOptions& o) {
@@ -42,6 +43,7 @@ void runBenchMap(const BenchMapOptions& o) {
   MapBenchmarkOptions options;
   options.source = o.source;
   options.run_octomap = !o.no_octomap;
+  options.frames_csv = o.frames_csv;
   nlohmann::json result;
   if (o.source == "simulator") {
     SimulatedFlightConfig flight;
@@ -97,6 +99,8 @@ void addBenchMapCommand(CLI::App& bench_group) {
                   "threads of our map (1, 2, 4 or 8; default: the map configuration's); with more than one, the "
                   "frames are replayed on one thread too")
       ->check(CLI::Range(1, 8));
+  cmd->add_option("--frames-csv", options->frames_csv,
+                  "also write one CSV row per frame (stage times and counts of our map, OctoMap's time) to this file");
   cmd->callback([options] { runBenchMap(*options); });
 }
 

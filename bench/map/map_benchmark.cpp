@@ -1,9 +1,13 @@
 #include "map_benchmark.hpp"
 
+#include <algorithm>
+#include <fstream>
 #include <optional>
+#include <stdexcept>
 
 #include <octomap/OcTree.h>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "slopenav/common/stats.hpp"
@@ -74,7 +78,7 @@ struct MapRun {
   std::vector<double> update_ms;
   mapping::FrameTimes sum;
   double points = 0.0, valid = 0.0, infinite = 0.0, blind = 0.0, traversed = 0.0, cells = 0.0, changes = 0.0;
-  std::vector<std::size_t> changes_per_frame;
+  std::vector<mapping::FrameStats> per_frame;
   std::vector<std::vector<Vec3>> infinite_endpoints;
   std::size_t bytes_per_cell = 0;
 };
@@ -100,7 +104,7 @@ MapRun replay(const std::vector<msgs::RegisteredFrame>& frames, const mapping::M
     run.traversed += static_cast<double>(s.cells_traversed);
     run.cells += static_cast<double>(s.cells_updated);
     run.changes += static_cast<double>(s.state_changes);
-    run.changes_per_frame.push_back(s.state_changes);
+    run.per_frame.push_back(s);
     auto& ends = run.infinite_endpoints.emplace_back();
     for (const auto& ray : map.lastInfiniteRays()) {
       ends.push_back(ray.origin + ray.direction * (config.rays.range_max + kBeyondRange));
@@ -109,10 +113,35 @@ MapRun replay(const std::vector<msgs::RegisteredFrame>& frames, const mapping::M
   return run;
 }
 
+// One row per frame: its time from the first frame, our stage times and counts, OctoMap's time.
+void writeFramesCsv(std::ofstream& out, const std::string& file, const std::vector<msgs::RegisteredFrame>& frames,
+                    const std::vector<mapping::FrameStats>& ours, const std::vector<double>& octomap_ms) {
+  out << "frame,time_s,update_ms,sliding_ms,ray_casting_ms,infinite_points_ms,inflation_ms,frontiers_ms,"
+         "slabs_slid,cells_traversed,cells_updated,state_changes,infinite_points,blind_points"
+      << (octomap_ms.empty() ? "" : ",octomap_update_ms") << "\n";
+  for (std::size_t k = 0; k < ours.size(); ++k) {
+    const mapping::FrameStats& s = ours[k];
+    const mapping::FrameTimes& t = s.time;
+    out << fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{}", k,
+                       toSeconds(frames[k].stamp - frames.front().stamp), t.total_ms, t.sliding_ms, t.ray_casting_ms,
+                       t.infinite_points_ms, t.inflation_ms, t.frontiers_ms, s.slabs_slid, s.cells_traversed,
+                       s.cells_updated, s.state_changes, s.infinite_points, s.blind_points);
+    if (!octomap_ms.empty()) out << fmt::format(",{:.4f}", octomap_ms[k]);
+    out << "\n";
+  }
+  if (!out) throw std::runtime_error(fmt::format("--frames-csv {}: write failed", file));
+}
+
 }  // namespace
 
 nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames, const mapping::MapConfig& config,
                                const msgs::Mid360Pattern& pattern, const MapBenchmarkOptions& options) {
+  // Opened first: a path that cannot be written fails before the replays, not after them.
+  std::ofstream csv;
+  if (!options.frames_csv.empty()) {
+    csv.open(options.frames_csv);
+    if (!csv) throw std::runtime_error(fmt::format("--frames-csv {}: cannot open for writing", options.frames_csv));
+  }
   const MapRun run = replay(frames, config, pattern);
   const std::vector<double>& update_ms = run.update_ms;
   const mapping::FrameTimes& sum = run.sum;
@@ -170,10 +199,15 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
     j["update_ms_median_one_thread"] = one_thread->median;
     j["update_ms_p99_one_thread"] = one_thread->p99;
     j["speedup_of_the_threads"] = ratio(one_thread->median, ours.median);
-    j["same_map_as_one_thread"] = alone.changes_per_frame == run.changes_per_frame;
+    j["same_map_as_one_thread"] = std::equal(alone.per_frame.begin(), alone.per_frame.end(), run.per_frame.begin(),
+                                             run.per_frame.end(), [](const auto& a, const auto& b) {
+                                               return a.state_changes == b.state_changes;
+                                             });
   }
+  std::vector<double> octomap_ms;
   if (options.run_octomap) {
     const OctomapRun peer = runOctomap(frames, run.infinite_endpoints, config);
+    octomap_ms = peer.update_ms;
     const Summary theirs = summarize(peer.update_ms);
     j["octomap_rays_per_frame"] = static_cast<double>(peer.rays) / n;
     j["octomap_update_ms_median"] = theirs.median;
@@ -184,6 +218,7 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
   }
   j["target_speedup_vs_octomap"] = 50.0;
   j["target_update_ms_p99"] = 5.0;
+  if (csv.is_open()) writeFramesCsv(csv, options.frames_csv, frames, run.per_frame, octomap_ms);
   return j;
 }
 

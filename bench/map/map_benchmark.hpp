@@ -16,6 +16,9 @@ struct MapBenchmarkOptions {
   std::string source = "simulator";  ///< where the frames come from, copied into the JSON
   std::string scenario;              ///< the simulator's scenario, copied into the JSON when set
   bool run_octomap = true;
+  /// When set, one row per frame is written there (CSV with a header): the stage times and
+  /// counts of our map (the configured threads) and OctoMap's time when it ran.
+  std::string frames_csv;
 };
 
 /// Inserts every frame into an OccupancyMap, then into an OctoMap OcTree at the same

@@ -27,6 +27,18 @@ check plan qp_ms_median,qp_ms_p99,qp_iterations_median,qp_oracle_max_rel_obj_err
 check lio ate_rmse_m,drift_percent,scan_ms_median,scan_ms_p99,odom_rate_hz,kdtree_total_ms,nanoflann_dynamic_total_ms,kdtree_speedup_vs_nanoflann -- \
   "$slopenav" bench lio --json --max-flight-s 3 --skip-static --kdtree-rounds 30 --kdtree-repetitions 1
 check map frames,points_per_frame,update_ms_median,update_ms_p99,octomap_update_ms_median,speedup_vs_octomap,bytes_per_cell,share_inflation,share_infinite_points,share_frontiers,map_threads,update_ms_median_one_thread,speedup_of_the_threads,speedup_vs_octomap_one_thread -- \
-  "$slopenav" bench map --json --duration 1
+  "$slopenav" bench map --json --duration 1 --frames-csv "$work/map_frames.csv"
+# One CSV row per frame after the header, each with as many fields as the header.
+node -e '
+  const [csv, json] = process.argv.slice(1).map((f) => require("fs").readFileSync(f, "utf8"));
+  const rows = csv.trim().split("\n").map((r) => r.split(","));
+  const frames = JSON.parse(json).frames;
+  const bad = rows.slice(1).filter((r) => r.length !== rows[0].length || r.some((v) => !Number.isFinite(Number(v))));
+  if (rows.length !== frames + 1 || bad.length || !rows[0].includes("octomap_update_ms")) {
+    console.error("map_frames.csv: " + (rows.length - 1) + " rows for " + frames + " frames, " + bad.length + " bad");
+    process.exit(1);
+  }
+' "$work/map_frames.csv" "$work/map.json"
+echo "map frames csv: ok"
 check sim lidar_points_per_s,raycast_rays_per_s,realtime_factor,realtime_factor_ceiling_raycast_only,coverage_0_1s,coverage_0_5s,coverage_1s -- \
   "$slopenav" bench sim --json --seconds 0.1 --repeats 1
