@@ -28,14 +28,6 @@ CellOffsets CellOffsets::block27(const RingWindow& window) {
   return CellOffsets(std::move(offsets), window);
 }
 
-CellOffsets CellOffsets::beyondSlab(int axis, int sign, const RingWindow& window) const {
-  std::vector<Vec3i> kept;
-  for (const Vec3i& d : offsets_) {
-    if (sign * d[axis] >= 1) kept.push_back(d);
-  }
-  return CellOffsets(std::move(kept), window);
-}
-
 CellOffsets::CellOffsets(std::vector<Vec3i> offsets, const RingWindow& window) : offsets_(std::move(offsets)) {
   for (const Vec3i& d : offsets_) {
     reach_ = std::max(reach_, d.cwiseAbs().maxCoeff());

@@ -14,12 +14,6 @@ InflationCounters::InflationCounters(const MapConfig& config, const RingWindow& 
       occupied_offsets_(CellOffsets::ball(config.inflation.r_occ / config.resolution, window)),
       unknown_offsets_(CellOffsets::ball(config.inflation.r_unk / config.resolution, window)),
       n_occ_(window.cellCount() + 2 * kPadding, 0) {
-  for (int axis = 0; axis < 3; ++axis) {
-    for (const int sign : {-1, 1}) {
-      occupied_beyond_slab_.push_back(occupied_offsets_.beyondSlab(axis, sign, window));
-      unknown_beyond_slab_.push_back(unknown_offsets_.beyondSlab(axis, sign, window));
-    }
-  }
   if (unknown_inflation_) n_unk_.assign(window.cellCount() + 2 * kPadding, 0);
   resetAll();
 }
@@ -97,23 +91,9 @@ void InflationCounters::apply(const RingWindow& window, const Vec3i& idx, std::u
   if (to == Occupancy::Unknown) scatter(window, n_unk_, unknown_offsets_, idx, slot, +1, owner);
 }
 
-void InflationCounters::forgetDeparting(const RingWindow& window, const Vec3i& idx, std::uint32_t slot, Occupancy state,
-                                        int axis, int interior_sign, const SlotOwner& owner) {
-  const std::size_t side = static_cast<std::size_t>(2 * axis + (interior_sign > 0 ? 1 : 0));
-  if (state == Occupancy::Occupied) scatter(window, n_occ_, occupied_beyond_slab_[side], idx, slot, -1, owner);
-  if (unknown_inflation_ && state != Occupancy::Unknown) {
-    scatter(window, n_unk_, unknown_beyond_slab_[side], idx, slot, +1, owner);
-  }
-}
-
 void InflationCounters::resetEntering(std::uint32_t slot) {
   n_occ_[kPadding + slot] = 0;
   if (unknown_inflation_) n_unk_[kPadding + slot] = static_cast<std::uint16_t>(unknown_offsets_.size());
-}
-
-void InflationCounters::prefetchEntering(std::uint32_t slot) const {
-  prefetchForWrite(n_occ_.data() + kPadding + slot);
-  if (unknown_inflation_) prefetchForWrite(n_unk_.data() + kPadding + slot);
 }
 
 void InflationCounters::addToEnteringSlab(const RingWindow& window, const Vec3i& idx, Occupancy state, int axis,

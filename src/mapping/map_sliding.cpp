@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "prefetch.hpp"
 #include "slopenav/mapping/occupancy_map.hpp"
 
 namespace slopenav::mapping {
@@ -34,21 +33,14 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   const int side = window_.size()[axis];
   const int departing = direction > 0 ? old_origin[axis] : old_origin[axis] + side - 1;
   const int entering = direction > 0 ? old_origin[axis] + side : old_origin[axis] - 1;
-  const std::size_t interior_side = static_cast<std::size_t>(2 * axis + (direction > 0 ? 1 : 0));
 
   // The other two axes, the one with the smaller stride innermost.
   const int first = axis == 0 ? 1 : 0;
   const int second = 3 - axis - first;
   const int inner = window_.stride(first) < window_.stride(second) ? first : second;
   const int outer = 3 - axis - inner;
-  // Visits the owner's cells of a slab. Memory hints: a slab across z-rows (a vertical slide)
-  // touches one cache line per cell and array, which the hardware does not fetch ahead by itself,
-  // so there `ahead(slot)` is called for the cell kAhead steps further along the slab's rows
-  // (measured: the slide of such a slab took ~40 % less time with the hints, docs/mapping.md,
-  // round 5). A slab of whole z-rows is read in order and needs none.
-  constexpr int kAhead = 16;
-  const bool hints = window_.stride(inner) > 1;
-  auto forEachInSlab = [&](int coordinate, const SlotOwner& owner, auto&& visit, auto&& ahead) {
+  // Visits the owner's cells of a slab.
+  auto forEachInSlab = [&](int coordinate, const SlotOwner& owner, auto&& visit) {
     Vec3i idx;
     idx[axis] = coordinate;
     const Vec3i& o = window_.origin();
@@ -57,15 +49,7 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
     for (idx[outer] = o[outer]; idx[outer] < outer_end; ++idx[outer]) {
       for (idx[inner] = o[inner]; idx[inner] < inner_end; ++idx[inner]) {
         const std::uint32_t slot = window_.slotOf(idx);
-        if (!owner.owns(slot)) continue;
-        // Near a row's end `next` wraps onto a slot of the slab already visited: a wasted
-        // hint, never a wrong one.
-        if (hints) {
-          Vec3i next = idx;
-          next[inner] += kAhead;
-          if (const std::uint32_t next_slot = window_.slotOf(next); owner.owns(next_slot)) ahead(next_slot);
-        }
-        visit(idx, slot);
+        if (owner.owns(slot)) visit(idx, slot);
       }
     }
   };
@@ -80,50 +64,107 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
                               inflation_.unknownInflation() ? inflation_.unknownOffsets().reach() : 0, frontiers_ ? 1 : 0});
 
   // Each stage runs on the team, each member on the cells of its stripes: the map after the
-  // slide does not depend on the number of members.
-  // 1. The departing slab, while it is still in the window: each member notes its known cells
-  //    and resets its slots for the entering cells, all Unknown. Sliding runs before any update
-  //    of the frame, when the settled cells are the clamped ones.
-  const bool any_known = knownIn(departing) > 0;
+  // slide does not depend on the number of members. (The inner axis is never y, so a row of a
+  // slab lies in one stripe.)
+  // 1. The departing slab, while it is still in the window: each member takes the row sums of
+  //    its rows and resets their slots for the entering cells, all Unknown. Sliding runs before
+  //    any update of the frame, when the settled cells are the clamped ones.
+  const Vec3i& o = window_.origin();
+  const int length = window_.size()[inner];
+  const int rows = window_.size()[outer];
+  auto rowIndex = [&](int coordinate, int row) {
+    Vec3i idx;
+    idx[axis] = coordinate;
+    idx[outer] = o[outer] + row;
+    idx[inner] = o[inner];
+    return idx;
+  };
+  slab_sums_.resize(rows, length, reach);
   team_->run([&](int k) {
-    Lane& lane = lanes_[static_cast<std::size_t>(k)];
-    lane.known.clear();
-    forEachInSlab(
-        departing, lane.owner,
-        [&](const Vec3i& idx, std::uint32_t slot) {
-          Cell& cell = cells_[slot];
-          if (any_known) {
-            const Occupancy state = model_.classify(cell.log_odds);
-            if (state != Occupancy::Unknown) lane.known.push_back({idx, slot, state});
-          }
-          if (cell.log_odds == model_.clampMin()) {
-            const std::uint32_t brick = window_.brickOfSlot(slot);
-            --saturated_cells_[brick];
-            --settled_cells_[brick];
-          }
-          cell = Cell{};
-          inflation_.resetEntering(slot);
-        },
-        [&](std::uint32_t slot) {
-          prefetchForWrite(&cells_[slot]);
-          inflation_.prefetchEntering(slot);
-        });
-  });
-  // 2. Each member withdraws the noted cells' contributions from its cells beyond the slab
-  //    (none lies in the slab).
-  if (any_known) {
-    team_->run([&](int k) {
-      const SlotOwner& owner = lanes_[static_cast<std::size_t>(k)].owner;
-      forEachNoted([&](const KnownCell& c) {
-        inflation_.forgetDeparting(window_, c.idx, c.slot, c.state, axis, direction, owner);
-        if (frontiers_ && c.state == Occupancy::Free) {
-          updateFrontierCounts(frontier_beyond_slab_[interior_side], c.idx, c.slot, -1, owner);
+    const SlotOwner& owner = lanes_[static_cast<std::size_t>(k)].owner;
+    for (int row = 0; row < rows; ++row) {
+      Vec3i idx = rowIndex(departing, row);
+      if (!owner.owns(window_.slotOf(idx))) continue;
+      slab_sums_.fillRow(row, [&](int i) {
+        idx[inner] = o[inner] + i;
+        const std::uint32_t slot = window_.slotOf(idx);
+        Cell& cell = cells_[slot];
+        const Occupancy state = model_.classify(cell.log_odds);
+        if (cell.log_odds == model_.clampMin()) {
+          const std::uint32_t brick = window_.brickOfSlot(slot);
+          --saturated_cells_[brick];
+          --settled_cells_[brick];
         }
+        cell = Cell{};
+        inflation_.resetEntering(slot);
+        return state;
       });
+    }
+  });
+  // 2. The cells beyond the slab (distance a along the axis, towards the interior) lose what its
+  //    known cells contributed: per counter, a sum of row segments of the slab (SlabSums). Each
+  //    member computes and applies them for its own rows.
+  if (knownIn(departing) > 0) {
+    struct Section {
+      SlabSums::Kind kind;
+      std::vector<SectionRun> runs;
+    };
+    const int beyond = std::min(reach, side - 1);
+    std::vector<std::vector<Section>> sections(static_cast<std::size_t>(beyond) + 1);
+    for (int a = 1; a <= beyond; ++a) {
+      auto add = [&](SlabSums::Kind kind, const CellOffsets& set) {
+        if (a <= set.reach()) sections[static_cast<std::size_t>(a)].push_back({kind, sectionRuns(set.withComponent(axis, direction * a), inner, outer)});
+      };
+      add(SlabSums::kOccupied, inflation_.occupiedOffsets());
+      if (inflation_.unknownInflation()) add(SlabSums::kKnown, inflation_.unknownOffsets());
+      if (frontiers_) add(SlabSums::kFree, frontier_offsets_);
+    }
+    team_->run([&](int k) {
+      Lane& lane = lanes_[static_cast<std::size_t>(k)];
+      lane.withdrawn.assign(3 * static_cast<std::size_t>(length), 0);
+      const std::span<std::int32_t> all(lane.withdrawn);
+      for (int a = 1; a <= beyond; ++a) {
+        const int coordinate = departing + direction * a;
+        for (int row = 0; row < rows; ++row) {
+          const Vec3i start = rowIndex(coordinate, row);
+          const std::uint32_t row_slot = window_.slotOf(start);
+          if (!lane.owner.owns(row_slot)) continue;
+          bool any = false;
+          for (const Section& section : sections[static_cast<std::size_t>(a)]) {
+            const std::span<std::int32_t> out = all.subspan(static_cast<std::size_t>(section.kind) * static_cast<std::size_t>(length), static_cast<std::size_t>(length));
+            for (const SectionRun& run : section.runs) {
+              const int from = row - run.outer_offset;
+              if (from < 0 || from >= rows || slab_sums_.total(section.kind, from) == 0) continue;
+              slab_sums_.addRunCounts(section.kind, from, run, out);
+              any = true;
+            }
+          }
+          if (!any) continue;
+          // The row's slots: the inner coordinate wraps once at most.
+          const std::uint32_t base = row_slot - static_cast<std::uint32_t>((o[inner] & (length - 1)) * window_.stride(inner));
+          for (int i = 0; i < length; ++i) {
+            const auto at = static_cast<std::size_t>(i);
+            const std::int32_t occupied = all[static_cast<std::size_t>(SlabSums::kOccupied) * static_cast<std::size_t>(length) + at];
+            const std::int32_t known = all[static_cast<std::size_t>(SlabSums::kKnown) * static_cast<std::size_t>(length) + at];
+            const std::int32_t free = all[static_cast<std::size_t>(SlabSums::kFree) * static_cast<std::size_t>(length) + at];
+            if ((occupied | known | free) == 0) continue;
+            const std::uint32_t slot = base + static_cast<std::uint32_t>(((o[inner] + i) & (length - 1)) * window_.stride(inner));
+            inflation_.add(slot, -occupied, known);
+            cells_[slot].n_f = static_cast<std::uint8_t>(cells_[slot].n_f - free);
+          }
+          std::fill(lane.withdrawn.begin(), lane.withdrawn.end(), 0);
+        }
+      }
     });
-    forEachNoted([&](const KnownCell& c) {
-      for (const int other : {inner, outer}) --known_in_layer_[other][static_cast<std::size_t>(c.idx[other] & (window_.size()[other] - 1))];
-    });
+    // The known cells of the slab leave the layer counts of the other two axes.
+    for (int row = 0; row < rows; ++row) {
+      const int known = slab_sums_.total(SlabSums::kKnown, row);
+      if (known == 0) continue;
+      known_in_layer_[outer][static_cast<std::size_t>((o[outer] + row) & (rows - 1))] -= known;
+      for (int i = 0; i < length; ++i) {
+        if (slab_sums_.holds(SlabSums::kKnown, row, i)) --known_in_layer_[inner][static_cast<std::size_t>((o[inner] + i) & (length - 1))];
+      }
+    }
   }
   knownIn(departing) = 0;
 
@@ -150,8 +191,7 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
           [&](const Vec3i& idx, std::uint32_t slot) {
             const Occupancy state = model_.classify(cells_[slot].log_odds);
             if (state != Occupancy::Unknown) lane.known.push_back({idx, slot, state});
-          },
-          [&](std::uint32_t slot) { prefetchForWrite(&cells_[slot]); });
+          });
     }
   });
   team_->run([&](int k) {

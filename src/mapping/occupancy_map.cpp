@@ -89,9 +89,6 @@ OccupancyMap::OccupancyMap(const MapConfig& config)
     lane.hits.resize(lanes_.size());
     lane.crossed.resize(lanes_.size());
   }
-  for (int axis = 0; axis < 3; ++axis) {
-    for (const int sign : {-1, 1}) frontier_beyond_slab_.push_back(frontier_offsets_.beyondSlab(axis, sign, window_));
-  }
   window_.centerOn(Vec3i::Zero());
 }
 

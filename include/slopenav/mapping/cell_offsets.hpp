@@ -35,9 +35,6 @@ class CellOffsets {
   static CellOffsets ball(double radius_cells, const RingWindow& window);
   /// The cell and its 26 neighbours.
   static CellOffsets block27(const RingWindow& window);
-  /// The offsets d of this set with sign * d[axis] >= 1: the part of a neighbourhood on one
-  /// side of the cell's slab.
-  CellOffsets beyondSlab(int axis, int sign, const RingWindow& window) const;
 
   std::size_t size() const { return offsets_.size(); }
   /// Largest |component| of any offset.

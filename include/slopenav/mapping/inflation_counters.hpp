@@ -44,15 +44,14 @@ class InflationCounters {
 
   // Sliding by one slab. The departing cells become "outside", i.e. Unknown; the entering cells
   // start all-Unknown and receive what the known cells near them contribute.
-  /// `idx` (state `state`), still in the window, is about to leave it with its slab: withdraws
-  /// its contributions from the cells on the interior side (sign along `axis`) of the slab.
-  /// Only the owner's cells change.
-  void forgetDeparting(const RingWindow& window, const Vec3i& idx, std::uint32_t slot, Occupancy state, int axis,
-                       int interior_sign, const SlotOwner& owner);
+  /// N_occ += occupied and N_unk += unknown (when kept) at one slot: what a departing slab
+  /// withdraws from a cell beyond it, summed over the slab.
+  void add(std::uint32_t slot, int occupied, int unknown) {
+    n_occ_[kPadding + slot] = static_cast<std::uint16_t>(n_occ_[kPadding + slot] + occupied);
+    if (unknown_inflation_) n_unk_[kPadding + slot] = static_cast<std::uint16_t>(n_unk_[kPadding + slot] + unknown);
+  }
   /// The counters of a cell entering the window (Unknown), before its known neighbours are added.
   void resetEntering(std::uint32_t slot);
-  /// Hints that resetEntering(slot) will soon run (no effect on results).
-  void prefetchEntering(std::uint32_t slot) const;
   /// Adds what the known cell `idx` (state `state`) contributes to the cells of the entering
   /// slab at world coordinate `slab_coordinate` along `axis`; only the owner's cells change.
   void addToEnteringSlab(const RingWindow& window, const Vec3i& idx, Occupancy state, int axis, int slab_coordinate,
@@ -80,8 +79,6 @@ class InflationCounters {
   CellOffsets occupied_offsets_;
   CellOffsets unknown_offsets_;
   // The parts of the offset sets beyond a cell's slab, per (axis, side), for sliding.
-  std::vector<CellOffsets> occupied_beyond_slab_;
-  std::vector<CellOffsets> unknown_beyond_slab_;
   HugePageVector<std::uint16_t> n_occ_;  // kPadding + cells + kPadding
   HugePageVector<std::uint16_t> n_unk_;  // empty when unknown inflation is off
 };

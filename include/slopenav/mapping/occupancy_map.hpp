@@ -31,6 +31,7 @@
 #include "slopenav/mapping/map_query.hpp"
 #include "slopenav/mapping/ring_window.hpp"
 #include "slopenav/mapping/inflation_counters.hpp"
+#include "slopenav/mapping/slab_sums.hpp"
 #include "slopenav/mapping/slot_owner.hpp"
 #include "slopenav/msgs/beam_pattern.hpp"
 #include "slopenav/msgs/registered_frame.hpp"
@@ -135,7 +136,8 @@ class OccupancyMap final : public MapQuery {
     std::vector<std::vector<std::uint32_t>> crossed;
     std::vector<StateChange> changes;  // of the cells this member updated
     std::vector<InfiniteRay> infinite;
-    std::vector<KnownCell> known;      // its known cells of the slab being slid
+    std::vector<KnownCell> known;      // its known cells near the entering face of a slide
+    std::vector<std::int32_t> withdrawn;  // per kind of SlabSums, a row of what a slide withdraws
     FrameStats counts;                // the counts of its share (no times)
   };
 
@@ -179,7 +181,6 @@ class OccupancyMap final : public MapQuery {
   InflationCounters inflation_;
   bool frontiers_;
   CellOffsets frontier_offsets_;
-  std::vector<CellOffsets> frontier_beyond_slab_;  // per (axis, side), for sliding
   int slide_threshold_cells_;
   HugePageVector<Cell> cells_;
   // Per slot brick, how many of its cells are at the free clamp (where a miss changes nothing),
@@ -202,6 +203,8 @@ class OccupancyMap final : public MapQuery {
   std::unique_ptr<TaskTeam> team_;
   std::vector<Lane> lanes_;
   std::vector<InfiniteRay> infinite_rays_;
+  // The departing slab of a slide, as row sums (map_sliding.cpp).
+  SlabSums slab_sums_;
 };
 
 }  // namespace slopenav::mapping
