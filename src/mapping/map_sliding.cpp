@@ -60,8 +60,9 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
     for (const Lane& lane : lanes_)
       for (const KnownCell& c : lane.known) visit(c);
   };
-  const int reach = std::max({inflation_.occupiedOffsets().reach(),
-                              inflation_.unknownInflation() ? inflation_.unknownOffsets().reach() : 0, frontiers_ ? 1 : 0});
+  const int reach =
+      std::max({inflation_.occupiedOffsets().reach(),
+                inflation_.unknownInflation() ? inflation_.unknownOffsets().reach() : 0, frontiers_ ? 1 : 0});
 
   // Each stage runs on the team, each member on the cells of its stripes: the map after the
   // slide does not depend on the number of members. (The inner axis is never y, so a row of a
@@ -69,7 +70,7 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   // 1. The departing slab, while it is still in the window: each member takes the row sums of
   //    its rows and resets their slots for the entering cells, all Unknown. Sliding runs before
   //    any update of the frame, when the settled cells are the clamped ones.
-  const Vec3i& o = window_.origin();
+  const Vec3i& o = old_origin;
   const int length = window_.size()[inner];
   const int rows = window_.size()[outer];
   auto rowIndex = [&](int coordinate, int row) {
@@ -113,7 +114,9 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
     std::vector<std::vector<Section>> sections(static_cast<std::size_t>(beyond) + 1);
     for (int a = 1; a <= beyond; ++a) {
       auto add = [&](SlabSums::Kind kind, const CellOffsets& set) {
-        if (a <= set.reach()) sections[static_cast<std::size_t>(a)].push_back({kind, sectionRuns(set.withComponent(axis, direction * a), inner, outer)});
+        if (a <= set.reach())
+          sections[static_cast<std::size_t>(a)].push_back(
+              {kind, sectionRuns(set.withComponent(axis, direction * a), inner, outer)});
       };
       add(SlabSums::kOccupied, inflation_.occupiedOffsets());
       if (inflation_.unknownInflation()) add(SlabSums::kKnown, inflation_.unknownOffsets());
@@ -131,7 +134,9 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
           if (!lane.owner.owns(row_slot)) continue;
           bool any = false;
           for (const Section& section : sections[static_cast<std::size_t>(a)]) {
-            const std::span<std::int32_t> out = all.subspan(static_cast<std::size_t>(section.kind) * static_cast<std::size_t>(length), static_cast<std::size_t>(length));
+            const std::span<std::int32_t> out =
+                all.subspan(static_cast<std::size_t>(section.kind) * static_cast<std::size_t>(length),
+                            static_cast<std::size_t>(length));
             for (const SectionRun& run : section.runs) {
               const int from = row - run.outer_offset;
               if (from < 0 || from >= rows || slab_sums_.total(section.kind, from) == 0) continue;
@@ -141,14 +146,19 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
           }
           if (!any) continue;
           // The row's slots: the inner coordinate wraps once at most.
-          const std::uint32_t base = row_slot - static_cast<std::uint32_t>((o[inner] & (length - 1)) * window_.stride(inner));
+          const std::uint32_t base =
+              row_slot - static_cast<std::uint32_t>((o[inner] & (length - 1)) * window_.stride(inner));
           for (int i = 0; i < length; ++i) {
             const auto at = static_cast<std::size_t>(i);
-            const std::int32_t occupied = all[static_cast<std::size_t>(SlabSums::kOccupied) * static_cast<std::size_t>(length) + at];
-            const std::int32_t known = all[static_cast<std::size_t>(SlabSums::kKnown) * static_cast<std::size_t>(length) + at];
-            const std::int32_t free = all[static_cast<std::size_t>(SlabSums::kFree) * static_cast<std::size_t>(length) + at];
+            const std::int32_t occupied =
+                all[static_cast<std::size_t>(SlabSums::kOccupied) * static_cast<std::size_t>(length) + at];
+            const std::int32_t known =
+                all[static_cast<std::size_t>(SlabSums::kKnown) * static_cast<std::size_t>(length) + at];
+            const std::int32_t free =
+                all[static_cast<std::size_t>(SlabSums::kFree) * static_cast<std::size_t>(length) + at];
             if ((occupied | known | free) == 0) continue;
-            const std::uint32_t slot = base + static_cast<std::uint32_t>(((o[inner] + i) & (length - 1)) * window_.stride(inner));
+            const std::uint32_t slot =
+                base + static_cast<std::uint32_t>(((o[inner] + i) & (length - 1)) * window_.stride(inner));
             inflation_.add(slot, -occupied, known);
             cells_[slot].n_f = static_cast<std::uint8_t>(cells_[slot].n_f - free);
           }
@@ -162,7 +172,8 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
       if (known == 0) continue;
       known_in_layer_[outer][static_cast<std::size_t>((o[outer] + row) & (rows - 1))] -= known;
       for (int i = 0; i < length; ++i) {
-        if (slab_sums_.holds(SlabSums::kKnown, row, i)) --known_in_layer_[inner][static_cast<std::size_t>((o[inner] + i) & (length - 1))];
+        if (slab_sums_.holds(SlabSums::kKnown, row, i))
+          --known_in_layer_[inner][static_cast<std::size_t>((o[inner] + i) & (length - 1))];
       }
     }
   }
@@ -186,12 +197,10 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
     for (int layer = 1; layer <= layers; ++layer) {
       const int coordinate = entering - direction * layer;
       if (knownIn(coordinate) == 0) continue;
-      forEachInSlab(
-          coordinate, lane.owner,
-          [&](const Vec3i& idx, std::uint32_t slot) {
-            const Occupancy state = model_.classify(cells_[slot].log_odds);
-            if (state != Occupancy::Unknown) lane.known.push_back({idx, slot, state});
-          });
+      forEachInSlab(coordinate, lane.owner, [&](const Vec3i& idx, std::uint32_t slot) {
+        const Occupancy state = model_.classify(cells_[slot].log_odds);
+        if (state != Occupancy::Unknown) lane.known.push_back({idx, slot, state});
+      });
     }
   });
   team_->run([&](int k) {

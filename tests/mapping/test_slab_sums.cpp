@@ -19,12 +19,15 @@ TEST(SlabSums, RunCountsEqualDirectCountsOnRandomRows) {
   sums.resize(kRows, kLength, kReach);
   std::vector<std::vector<Occupancy>> states(kRows, std::vector<Occupancy>(kLength));
   for (int row = 0; row < kRows; ++row) {
-    for (Occupancy& s : states[static_cast<std::size_t>(row)]) s = static_cast<Occupancy>(rng.uniformIndex(3));
-    sums.fillRow(row, [&](int i) { return states[static_cast<std::size_t>(row)][static_cast<std::size_t>(i)]; });
+    for (Occupancy& s : states[static_cast<std::size_t>(row)])
+      s = static_cast<Occupancy>(rng.uniformIndex(3));
+    sums.fillRow(row,
+                 [&](int i) { return states[static_cast<std::size_t>(row)][static_cast<std::size_t>(i)]; });
   }
   auto is = [](SlabSums::Kind kind, Occupancy s) {
-    return kind == SlabSums::kKnown ? s != Occupancy::Unknown
-                                    : s == (kind == SlabSums::kOccupied ? Occupancy::Occupied : Occupancy::Free);
+    return kind == SlabSums::kKnown
+               ? s != Occupancy::Unknown
+               : s == (kind == SlabSums::kOccupied ? Occupancy::Occupied : Occupancy::Free);
   };
   for (const SlabSums::Kind kind : {SlabSums::kKnown, SlabSums::kOccupied, SlabSums::kFree}) {
     for (int row = 0; row < kRows; ++row) {
@@ -37,7 +40,8 @@ TEST(SlabSums, RunCountsEqualDirectCountsOnRandomRows) {
       EXPECT_EQ(sums.total(kind, row), total);
       for (int trial = 0; trial < 20; ++trial) {
         const int lo = static_cast<int>(rng.uniformIndex(2 * kReach + 1)) - kReach;
-        const SectionRun run{0, lo, lo + static_cast<int>(rng.uniformIndex(static_cast<std::uint64_t>(kReach - lo + 1)))};
+        const SectionRun run{
+            0, lo, lo + static_cast<int>(rng.uniformIndex(static_cast<std::uint64_t>(kReach - lo + 1)))};
         std::vector<std::int32_t> out(kLength, 7);  // counts are added to what is there
         sums.addRunCounts(kind, row, run, out);
         for (int i = 0; i < kLength; ++i) {
