@@ -382,22 +382,10 @@ void OccupancyMap::castInvalidReturns(const msgs::RegisteredFrame& frame, const 
   castFreeRays();
 }
 
-void OccupancyMap::updateFrontierCounts(const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta,
-                                        const SlotOwner& owner) {
-  auto add = [delta](Cell& c) { c.n_f = static_cast<std::uint8_t>(c.n_f + delta); };
-  if (window_.holdsNeighbourhood(idx, offsets.lower(), offsets.upper())) {
-    Cell* base = cells_.data() + slot;
-    const std::uint32_t layer = owner.layerOf(slot);
-    const std::span<const Vec3i> d = offsets.offsets();
-    const std::span<const std::int32_t> linear = offsets.linear();
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      if (owner.ownsLayer(layer + static_cast<std::uint32_t>(d[i].y()))) add(base[linear[i]]);
-    }
-  } else {
-    window_.forEachInWindow(idx, offsets.offsets(), [&](std::uint32_t target) {
-      if (owner.owns(target)) add(cells_[target]);
-    });
-  }
+void OccupancyMap::updateFrontierCounts(const Vec3i& idx, int delta, const SlotOwner& owner) {
+  window_.forEachInWindow(idx, frontier_offsets_.offsets(), [&](std::uint32_t target) {
+    if (owner.owns(target)) cells_[target].n_f = static_cast<std::uint8_t>(cells_[target].n_f + delta);
+  });
 }
 
 void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta, const SlotOwner& owner) {
@@ -491,7 +479,7 @@ void OccupancyMap::updateCounters(FrameStats& stats) {
             if (window_.holdsNeighbourhood(idx, frontier_offsets_.lower(), frontier_offsets_.upper())) {
               addToFrontierBlock(c.slot, delta, owner);
             } else {
-              updateFrontierCounts(frontier_offsets_, idx, c.slot, delta, owner);
+              updateFrontierCounts(idx, delta, owner);
             }
           });
     });

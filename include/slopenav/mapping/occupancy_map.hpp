@@ -163,9 +163,9 @@ class OccupancyMap final : public MapQuery {
   /// One miss for each of `slots` (owned by the lane) that is not settled.
   void applyMisses(std::span<const std::uint32_t> slots, Lane& lane);
   void updateCounters(FrameStats& stats);
-  /// N_f += delta over the owner's cells among idx + offsets.
-  void updateFrontierCounts(const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta,
-                            const SlotOwner& owner = {});
+  /// N_f += delta over the owner's cells of the 3 x 3 x 3 block around idx, cell by cell (near
+  /// the window's border, where the block may wrap or leave the window).
+  void updateFrontierCounts(const Vec3i& idx, int delta, const SlotOwner& owner);
   /// N_f += delta over the owner's cells of the 3 x 3 x 3 block around a cell whose block
   /// holdsNeighbourhood.
   void addToFrontierBlock(std::uint32_t slot, int delta, const SlotOwner& owner);
