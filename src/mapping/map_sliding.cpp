@@ -28,17 +28,47 @@ void OccupancyMap::followSensor(const Vec3& sensor_position, FrameStats& stats) 
   }
 }
 
+std::pair<int, int> OccupancyMap::slabAxes(int axis) const {
+  const int first = axis == 0 ? 1 : 0;
+  const int second = 3 - axis - first;
+  return window_.stride(first) < window_.stride(second) ? std::pair{first, second} : std::pair{second, first};
+}
+
+int OccupancyMap::slideReach() const {
+  return std::max({inflation_.occupiedOffsets().reach(),
+                   inflation_.unknownInflation() ? inflation_.unknownOffsets().reach() : 0,
+                   frontiers_ ? 1 : 0});
+}
+
+void OccupancyMap::prepareSliding() {
+  slide_sections_.assign(6, {});
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto [inner, outer] = slabAxes(axis);
+    const int beyond = std::min(slideReach(), window_.size()[axis] - 1);
+    for (const int direction : {-1, 1}) {
+      auto& sections = slide_sections_[static_cast<std::size_t>(2 * axis + (direction > 0 ? 1 : 0))];
+      sections.resize(static_cast<std::size_t>(beyond) + 1);
+      for (int a = 1; a <= beyond; ++a) {
+        auto add = [&](SlabSums::Kind kind, const CellOffsets& set) {
+          if (a > set.reach()) return;
+          sections[static_cast<std::size_t>(a)].push_back(
+              {kind, sectionRuns(set.withComponent(axis, direction * a), inner, outer)});
+        };
+        add(SlabSums::kOccupied, inflation_.occupiedOffsets());
+        if (inflation_.unknownInflation()) add(SlabSums::kKnown, inflation_.unknownOffsets());
+        if (frontiers_) add(SlabSums::kFree, frontier_offsets_);
+      }
+    }
+  }
+}
+
 void OccupancyMap::slideOneSlab(int axis, int direction) {
   const Vec3i old_origin = window_.origin();
   const int side = window_.size()[axis];
   const int departing = direction > 0 ? old_origin[axis] : old_origin[axis] + side - 1;
   const int entering = direction > 0 ? old_origin[axis] + side : old_origin[axis] - 1;
 
-  // The other two axes, the one with the smaller stride innermost.
-  const int first = axis == 0 ? 1 : 0;
-  const int second = 3 - axis - first;
-  const int inner = window_.stride(first) < window_.stride(second) ? first : second;
-  const int outer = 3 - axis - inner;
+  const auto [inner, outer] = slabAxes(axis);
   // Visits the owner's cells of a slab.
   auto forEachInSlab = [&](int coordinate, const SlotOwner& owner, auto&& visit) {
     Vec3i idx;
@@ -60,9 +90,7 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
     for (const Lane& lane : lanes_)
       for (const KnownCell& c : lane.known) visit(c);
   };
-  const int reach =
-      std::max({inflation_.occupiedOffsets().reach(),
-                inflation_.unknownInflation() ? inflation_.unknownOffsets().reach() : 0, frontiers_ ? 1 : 0});
+  const int reach = slideReach();
 
   // Each stage runs on the team, each member on the cells of its stripes: the map after the
   // slide does not depend on the number of members. (The inner axis is never y, so a row of a
@@ -106,22 +134,8 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   //    known cells contributed: per counter, a sum of row segments of the slab (SlabSums). Each
   //    member computes and applies them for its own rows.
   if (knownIn(departing) > 0) {
-    struct Section {
-      SlabSums::Kind kind;
-      std::vector<SectionRun> runs;
-    };
-    const int beyond = std::min(reach, side - 1);
-    std::vector<std::vector<Section>> sections(static_cast<std::size_t>(beyond) + 1);
-    for (int a = 1; a <= beyond; ++a) {
-      auto add = [&](SlabSums::Kind kind, const CellOffsets& set) {
-        if (a <= set.reach())
-          sections[static_cast<std::size_t>(a)].push_back(
-              {kind, sectionRuns(set.withComponent(axis, direction * a), inner, outer)});
-      };
-      add(SlabSums::kOccupied, inflation_.occupiedOffsets());
-      if (inflation_.unknownInflation()) add(SlabSums::kKnown, inflation_.unknownOffsets());
-      if (frontiers_) add(SlabSums::kFree, frontier_offsets_);
-    }
+    const auto& sections = slide_sections_[static_cast<std::size_t>(2 * axis + (direction > 0 ? 1 : 0))];
+    const int beyond = static_cast<int>(sections.size()) - 1;
     team_->run([&](int k) {
       Lane& lane = lanes_[static_cast<std::size_t>(k)];
       lane.withdrawn.assign(3 * static_cast<std::size_t>(length), 0);
@@ -133,7 +147,7 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
           const std::uint32_t row_slot = window_.slotOf(start);
           if (!lane.owner.owns(row_slot)) continue;
           bool any = false;
-          for (const Section& section : sections[static_cast<std::size_t>(a)]) {
+          for (const SlabSection& section : sections[static_cast<std::size_t>(a)]) {
             const std::span<std::int32_t> out =
                 all.subspan(static_cast<std::size_t>(section.kind) * static_cast<std::size_t>(length),
                             static_cast<std::size_t>(length));

@@ -89,6 +89,7 @@ OccupancyMap::OccupancyMap(const MapConfig& config)
     lane.hits.resize(lanes_.size());
     lane.crossed.resize(lanes_.size());
   }
+  prepareSliding();
   window_.centerOn(Vec3i::Zero());
 }
 

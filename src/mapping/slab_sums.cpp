@@ -22,6 +22,8 @@ std::vector<SectionRun> sectionRuns(std::span<const Vec3i> offsets, int inner, i
 }
 
 void SlabSums::resize(int rows, int length, int reach) {
+  // The padding before each row stays 0 (fillRow writes from the row's first cell on).
+  if (rows == rows_ && length == length_ && reach == reach_) return;
   rows_ = rows;
   length_ = length;
   reach_ = reach;

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "slopenav/common/huge_page_allocator.hpp"
@@ -142,6 +143,13 @@ class OccupancyMap final : public MapQuery {
   };
 
   // Sliding (map_sliding.cpp).
+  /// The axes of a slab across `axis`: the one with the smaller stride first.
+  std::pair<int, int> slabAxes(int axis) const;
+  /// How far beyond a cell its counters reach (the largest offset set's reach).
+  int slideReach() const;
+  /// What the cells beyond a departing slab count of it, per slide (axis, direction) and
+  /// distance: the sections of the offset sets as runs along the slab's rows.
+  void prepareSliding();
   void followSensor(const Vec3& sensor_position, FrameStats& stats);
   void slideOneSlab(int axis, int direction);
 
@@ -205,6 +213,9 @@ class OccupancyMap final : public MapQuery {
   std::vector<InfiniteRay> infinite_rays_;
   // The departing slab of a slide, as row sums (map_sliding.cpp).
   SlabSums slab_sums_;
+  // Per (axis, direction) as 2 * axis + (direction > 0), per distance from the slab (index 0
+  // unused), the sections its cells count.
+  std::vector<std::vector<std::vector<SlabSection>>> slide_sections_;
 };
 
 }  // namespace slopenav::mapping

@@ -32,7 +32,8 @@ class SlabSums {
  public:
   enum Kind { kKnown = 0, kOccupied = 1, kFree = 2 };
 
-  /// Room for `rows` rows of `length` cells, read with offsets up to `reach` beyond the row ends.
+  /// Room for `rows` rows of `length` cells, read with offsets up to `reach` beyond the row ends
+  /// (allocates only when the shape changes: the rows are filled again before each use).
   void resize(int rows, int length, int reach);
 
   /// Fills row `row` from the states of its cells: state(i) for i = 0 .. length - 1 is the
@@ -73,6 +74,12 @@ class SlabSums {
   int reach_ = 0;
   std::size_t stride_ = 0;
   std::vector<std::int32_t> values_;
+};
+
+/// The runs of one section of an offset set, and the kind of cells its counter counts.
+struct SlabSection {
+  SlabSums::Kind kind;
+  std::vector<SectionRun> runs;
 };
 
 template <typename StateOf>
