@@ -31,7 +31,12 @@ void OccupancyMap::followSensor(const Vec3& sensor_position, FrameStats& stats) 
 std::pair<int, int> OccupancyMap::slabAxes(int axis) const {
   const int first = axis == 0 ? 1 : 0;
   const int second = 3 - axis - first;
-  return window_.stride(first) < window_.stride(second) ? std::pair{first, second} : std::pair{second, first};
+  const auto axes =
+      window_.stride(first) < window_.stride(second) ? std::pair{first, second} : std::pair{second, first};
+  // y has the largest stride, so it is never the inner axis: a row of a slab lies in one y
+  // layer, hence in one member's stripe (the parallel stages of a slide rely on it).
+  static_assert(RingWindow::kSlowAxis == 1);
+  return axes;
 }
 
 int OccupancyMap::slideReach() const {
@@ -44,6 +49,8 @@ void OccupancyMap::prepareSliding() {
   slide_sections_.assign(6, {});
   for (int axis = 0; axis < 3; ++axis) {
     const auto [inner, outer] = slabAxes(axis);
+    // The row sums' room for the largest slab, so that no slide allocates.
+    slab_sums_.resize(window_.size()[outer], window_.size()[inner], slideReach());
     const int beyond = std::min(slideReach(), window_.size()[axis] - 1);
     for (const int direction : {-1, 1}) {
       auto& sections = slide_sections_[static_cast<std::size_t>(2 * axis + (direction > 0 ? 1 : 0))];
@@ -69,18 +76,17 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   const int entering = direction > 0 ? old_origin[axis] + side : old_origin[axis] - 1;
 
   const auto [inner, outer] = slabAxes(axis);
-  // Visits the owner's cells of a slab.
+  // Visits the owner's cells of a slab (its rows: a row lies in one stripe).
   auto forEachInSlab = [&](int coordinate, const SlotOwner& owner, auto&& visit) {
     Vec3i idx;
     idx[axis] = coordinate;
-    const Vec3i& o = window_.origin();
-    const int inner_end = o[inner] + window_.size()[inner];
-    const int outer_end = o[outer] + window_.size()[outer];
-    for (idx[outer] = o[outer]; idx[outer] < outer_end; ++idx[outer]) {
-      for (idx[inner] = o[inner]; idx[inner] < inner_end; ++idx[inner]) {
-        const std::uint32_t slot = window_.slotOf(idx);
-        if (owner.owns(slot)) visit(idx, slot);
-      }
+    const Vec3i& origin = window_.origin();
+    const int inner_end = origin[inner] + window_.size()[inner];
+    const int outer_end = origin[outer] + window_.size()[outer];
+    for (idx[outer] = origin[outer]; idx[outer] < outer_end; ++idx[outer]) {
+      idx[inner] = origin[inner];
+      if (!owner.owns(window_.slotOf(idx))) continue;
+      for (; idx[inner] < inner_end; ++idx[inner]) visit(idx, window_.slotOf(idx));
     }
   };
   auto knownIn = [&](int coordinate) -> std::int32_t& {
@@ -94,18 +100,17 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
 
   // Each stage runs on the team, each member on the cells of its stripes: the map after the
   // slide does not depend on the number of members. (The inner axis is never y, so a row of a
-  // slab lies in one stripe.)
+  // slab lies in one stripe. A slab across y is one y layer: one member slides it alone.)
   // 1. The departing slab, while it is still in the window: each member takes the row sums of
   //    its rows and resets their slots for the entering cells, all Unknown. Sliding runs before
   //    any update of the frame, when the settled cells are the clamped ones.
-  const Vec3i& o = old_origin;
   const int length = window_.size()[inner];
   const int rows = window_.size()[outer];
   auto rowIndex = [&](int coordinate, int row) {
     Vec3i idx;
     idx[axis] = coordinate;
-    idx[outer] = o[outer] + row;
-    idx[inner] = o[inner];
+    idx[outer] = old_origin[outer] + row;
+    idx[inner] = old_origin[inner];
     return idx;
   };
   slab_sums_.resize(rows, length, reach);
@@ -115,7 +120,7 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
       Vec3i idx = rowIndex(departing, row);
       if (!owner.owns(window_.slotOf(idx))) continue;
       slab_sums_.fillRow(row, [&](int i) {
-        idx[inner] = o[inner] + i;
+        idx[inner] = old_origin[inner] + i;
         const std::uint32_t slot = window_.slotOf(idx);
         Cell& cell = cells_[slot];
         const Occupancy state = model_.classify(cell.log_odds);
@@ -159,9 +164,10 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
             }
           }
           if (!any) continue;
-          // The row's slots: the inner coordinate wraps once at most.
+          // The row's slots: the row's base plus the inner coordinate's slot (masked: it wraps).
           const std::uint32_t base =
-              row_slot - static_cast<std::uint32_t>((o[inner] & (length - 1)) * window_.stride(inner));
+              row_slot -
+              static_cast<std::uint32_t>((old_origin[inner] & (length - 1)) * window_.stride(inner));
           for (int i = 0; i < length; ++i) {
             const auto at = static_cast<std::size_t>(i);
             const std::int32_t occupied =
@@ -172,7 +178,8 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
                 all[static_cast<std::size_t>(SlabSums::kFree) * static_cast<std::size_t>(length) + at];
             if ((occupied | known | free) == 0) continue;
             const std::uint32_t slot =
-                base + static_cast<std::uint32_t>(((o[inner] + i) & (length - 1)) * window_.stride(inner));
+                base +
+                static_cast<std::uint32_t>(((old_origin[inner] + i) & (length - 1)) * window_.stride(inner));
             inflation_.add(slot, -occupied, known);
             cells_[slot].n_f = static_cast<std::uint8_t>(cells_[slot].n_f - free);
           }
@@ -184,10 +191,10 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
     for (int row = 0; row < rows; ++row) {
       const int known = slab_sums_.total(SlabSums::kKnown, row);
       if (known == 0) continue;
-      known_in_layer_[outer][static_cast<std::size_t>((o[outer] + row) & (rows - 1))] -= known;
+      known_in_layer_[outer][static_cast<std::size_t>((old_origin[outer] + row) & (rows - 1))] -= known;
       for (int i = 0; i < length; ++i) {
         if (slab_sums_.holds(SlabSums::kKnown, row, i))
-          --known_in_layer_[inner][static_cast<std::size_t>((o[inner] + i) & (length - 1))];
+          --known_in_layer_[inner][static_cast<std::size_t>((old_origin[inner] + i) & (length - 1))];
       }
     }
   }
@@ -213,7 +220,7 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
       if (knownIn(coordinate) == 0) continue;
       forEachInSlab(coordinate, lane.owner, [&](const Vec3i& idx, std::uint32_t slot) {
         const Occupancy state = model_.classify(cells_[slot].log_odds);
-        if (state != Occupancy::Unknown) lane.known.push_back({idx, slot, state});
+        if (state != Occupancy::Unknown) lane.known.push_back({idx, state});
       });
     }
   });

@@ -390,8 +390,8 @@ void OccupancyMap::updateFrontierCounts(const Vec3i& idx, int delta, const SlotO
 }
 
 void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta, const SlotOwner& owner) {
-  // Each row (along RingWindow::kRowAxis) of the 3 x 3 x 3 block is three consecutive cells. Their N_f bytes change with one
-  // 16-byte add per aligned block of four cells the row touches (one, or two where it straddles
+  // Each row (along RingWindow::kRowAxis) of the 3 x 3 x 3 block is three consecutive cells.
+  // Their N_f bytes change with one 16-byte add per aligned block of four cells the row touches (one, or two where it straddles
   // blocks): 9 to 18 vector adds instead of 27 byte adds. Aligned, so that the updates of
   // neighbouring changes hit identical blocks (a partly overlapping one would stall on store
   // forwarding). The other bytes of the cells get 0.

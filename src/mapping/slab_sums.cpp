@@ -22,13 +22,17 @@ std::vector<SectionRun> sectionRuns(std::span<const Vec3i> offsets, int inner, i
 }
 
 void SlabSums::resize(int rows, int length, int reach) {
-  // The padding before each row stays 0 (fillRow writes from the row's first cell on).
   if (rows == rows_ && length == length_ && reach == reach_) return;
   rows_ = rows;
   length_ = length;
   reach_ = reach;
   stride_ = static_cast<std::size_t>(length + 2 * reach + 1);
-  values_.assign(3 * static_cast<std::size_t>(rows) * stride_, 0);
+  const std::size_t needed = 3 * static_cast<std::size_t>(rows) * stride_;
+  if (values_.size() < needed) values_.resize(needed);
+  // fillRow writes each row from its first cell on; the padding before it must read 0.
+  for (const Kind kind : {kKnown, kOccupied, kFree}) {
+    for (int row = 0; row < rows; ++row) std::fill_n(sums(kind, row), reach + 1, 0);
+  }
 }
 
 void SlabSums::addRunCounts(Kind kind, int row, const SectionRun& run, std::span<std::int32_t> out) const {

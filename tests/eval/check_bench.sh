@@ -33,7 +33,7 @@ node -e '
   const [csv, json] = process.argv.slice(1).map((f) => require("fs").readFileSync(f, "utf8"));
   const rows = csv.trim().split("\n").map((r) => r.split(","));
   const frames = JSON.parse(json).frames;
-  const bad = rows.slice(1).filter((r) => r.length !== rows[0].length || r.some((v) => !Number.isFinite(Number(v))));
+  const bad = rows.slice(1).filter((r) => r.length !== rows[0].length || r.some((v) => v.trim() === "" || !Number.isFinite(Number(v))));
   if (rows.length !== frames + 1 || bad.length || !rows[0].includes("octomap_update_ms")) {
     console.error("map_frames.csv: " + (rows.length - 1) + " rows for " + frames + " frames, " + bad.length + " bad");
     process.exit(1);

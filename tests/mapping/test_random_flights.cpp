@@ -77,6 +77,9 @@ class ReferenceMap {
     for (const Key& k : infinite) at(k) = model_.afterMiss(at(k));
   }
 
+  /// A reset of the map (the sensor left its window): every cell Unknown again.
+  void clear() { log_odds_.clear(); }
+
   LogOdds valueOf(const Vec3i& c) const {
     const auto it = log_odds_.find(keyOf(c));
     return it == log_odds_.end() ? LogOdds{0} : it->second;
@@ -89,7 +92,9 @@ class ReferenceMap {
   std::map<Key, LogOdds> log_odds_;
 };
 
-void runRandomFlight(const MapConfig& config, std::uint64_t seed, int frames) {
+// `settles_bricks`: whether the flight must pass over settled bricks (a window too small to
+// settle a brick between resets cannot).
+void runRandomFlight(const MapConfig& config, std::uint64_t seed, int frames, bool settles_bricks = true) {
   const msgs::Mid360Pattern pattern;
   OccupancyMap map(config);
   ReferenceMap reference(config);
@@ -103,6 +108,9 @@ void runRandomFlight(const MapConfig& config, std::uint64_t seed, int frames) {
     resets += s.map_reset ? 1 : 0;
     changes += s.state_changes;
     passed_over += s.bricks_passed_over;
+    // A reset clears the map before the frame is fused, even where the new window overlaps the
+    // old one (small windows, where the sensor steps out of the window without a jump).
+    if (s.map_reset) reference.clear();
     reference.insert(frame, pattern, map.window());
     const RingWindow& w = map.window();
     int mismatches = 0;
@@ -122,7 +130,7 @@ void runRandomFlight(const MapConfig& config, std::uint64_t seed, int frames) {
   EXPECT_GE(resets, 2);
   EXPECT_GT(changes, 5000u);
   EXPECT_GT(saturated, 0u);
-  EXPECT_GT(passed_over, 0u);
+  if (settles_bricks) EXPECT_GT(passed_over, 0u);
 }
 
 }  // namespace
@@ -144,6 +152,26 @@ TEST(RandomFlights, ExactWithEnhancementsSwitchedOff) {
   c.frontiers.enabled = false;
   c.infinite_points.enabled = false;
   runRandomFlight(c, 3, 80);
+}
+
+TEST(RandomFlights, ExactWithUnknownInflationOrFrontiersOffAlone) {
+  MapConfig c = smallMapConfig();
+  c.inflation.unknown_inflation = false;
+  runRandomFlight(c, 32, 80);
+  c = smallMapConfig();
+  c.frontiers.enabled = false;
+  runRandomFlight(c, 33, 80);
+}
+
+TEST(RandomFlights, ExactInAWindowThinnerThanTheCountersReach) {
+  // 4 cells along z against an unknown radius of 5 cells: a slide's withdrawals and the
+  // entering face are clipped to the window, and a ball is longer than a row of the slab.
+  MapConfig c = smallMapConfig();
+  c.window.size_cells = Vec3i(8, 8, 4);
+  c.window.slide_threshold = 0.1;
+  c.inflation.r_unk = 0.5;
+  c.threads = 2;
+  runRandomFlight(c, 31, 300, false);
 }
 
 TEST(RandomFlights, ExactWithInfiniteRaysToTheWindowBorder) {

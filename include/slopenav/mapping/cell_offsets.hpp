@@ -53,7 +53,7 @@ class CellOffsets {
   /// rows of a multiple of 8 cells; a chunk may extend up to 7 cells beyond the set's
   /// extent along the row (mask 0 there).
   std::span<const RowChunk> chunks(std::uint32_t phase) const { return chunks_[phase]; }
-  /// The first cell of each x-row of the set (for prefetching a neighbourhood, and for
+  /// The first cell of each row (RingWindow::kRowAxis) of the set (for prefetching a neighbourhood, and for
   /// row-wise updates).
   std::span<const RowStart> rowStarts() const { return row_starts_; }
   /// The offsets whose component along `axis` equals `value` (|value| <= reach()).

@@ -78,7 +78,6 @@ class InflationCounters {
   bool unknown_inflation_;
   CellOffsets occupied_offsets_;
   CellOffsets unknown_offsets_;
-  // The parts of the offset sets beyond a cell's slab, per (axis, side), for sliding.
   HugePageVector<std::uint16_t> n_occ_;  // kPadding + cells + kPadding
   HugePageVector<std::uint16_t> n_unk_;  // empty when unknown inflation is off
 };

@@ -124,7 +124,6 @@ class OccupancyMap final : public MapQuery {
   // A known cell of a slab, noted in a stage of sliding.
   struct KnownCell {
     Vec3i idx;
-    std::uint32_t slot;
     Occupancy state;
   };
   // What one member of the team works on and produces in the stages of a frame.

@@ -2,11 +2,11 @@
 // Row sums over the departing slab of a slide: what the cells beyond it lose, as sums of row
 // segments of the slab, at a cost that does not depend on how many of the slab's cells are known.
 //
-// A counter beyond the slab counts the slab's cells u with t - u in an offset set I (t the
-// counter's cell). Those offsets have one value along the slide's axis (the distance of t from
-// the slab); grouped by their component along the slab's outer axis, their components along its
-// inner axis form runs, so the count is, per run, the difference of two running sums of one row
-// of the slab.
+// A counter of a cell t beyond the slab counts the slab's cells u with t - u in an offset set I,
+// as the scatters add it (the sets are symmetric: the same as u - t in I). Those offsets have one value along
+// the slide's axis (the distance of t from the slab); grouped by their component along the slab's outer axis,
+// their components along its inner axis form runs, so the count is, per run, the difference of two running
+// sums of one row of the slab.
 
 #include <cstdint>
 #include <span>
@@ -32,8 +32,9 @@ class SlabSums {
  public:
   enum Kind { kKnown = 0, kOccupied = 1, kFree = 2 };
 
-  /// Room for `rows` rows of `length` cells, read with offsets up to `reach` beyond the row ends
-  /// (allocates only when the shape changes: the rows are filled again before each use).
+  /// Room for `rows` rows of `length` cells, read with offsets up to `reach` beyond the row ends.
+  /// Every row must be filled again before it is read; memory is allocated only when the shape
+  /// needs more than any shape before it.
   void resize(int rows, int length, int reach);
 
   /// Fills row `row` from the states of its cells: state(i) for i = 0 .. length - 1 is the
@@ -51,9 +52,6 @@ class SlabSums {
   /// For i = 0 .. length - 1: out[i] += the number of cells of `kind` in row `row` at positions
   /// i - run.hi .. i - run.lo (positions outside the row hold none).
   void addRunCounts(Kind kind, int row, const SectionRun& run, std::span<std::int32_t> out) const;
-
-  int rows() const { return rows_; }
-  int length() const { return length_; }
 
  private:
   // Row r of kind k: stride_ values, value reach_ + i + 1 = cells of the kind among 0 .. i
