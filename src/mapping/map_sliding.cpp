@@ -28,6 +28,15 @@ void OccupancyMap::followSensor(const Vec3& sensor_position, FrameStats& stats) 
   }
 }
 
+namespace {
+
+// Index of a slide (axis, direction) in the per-slide tables.
+std::size_t slideIndex(int axis, int direction) {
+  return static_cast<std::size_t>(2 * axis + (direction > 0 ? 1 : 0));
+}
+
+}  // namespace
+
 std::pair<int, int> OccupancyMap::slabAxes(int axis) const {
   const int first = axis == 0 ? 1 : 0;
   const int second = 3 - axis - first;
@@ -49,11 +58,12 @@ void OccupancyMap::prepareSliding() {
   slide_sections_.assign(6, {});
   for (int axis = 0; axis < 3; ++axis) {
     const auto [inner, outer] = slabAxes(axis);
+    const int reach = slideReach();
     // The row sums' room for the largest slab, so that no slide allocates.
-    slab_sums_.resize(window_.size()[outer], window_.size()[inner], slideReach());
-    const int beyond = std::min(slideReach(), window_.size()[axis] - 1);
+    slab_sums_.resize(window_.size()[outer], window_.size()[inner], reach);
+    const int beyond = std::min(reach, window_.size()[axis] - 1);
     for (const int direction : {-1, 1}) {
-      auto& sections = slide_sections_[static_cast<std::size_t>(2 * axis + (direction > 0 ? 1 : 0))];
+      auto& sections = slide_sections_[slideIndex(axis, direction)];
       sections.resize(static_cast<std::size_t>(beyond) + 1);
       for (int a = 1; a <= beyond; ++a) {
         auto add = [&](SlabSums::Kind kind, const CellOffsets& set) {
@@ -76,19 +86,6 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   const int entering = direction > 0 ? old_origin[axis] + side : old_origin[axis] - 1;
 
   const auto [inner, outer] = slabAxes(axis);
-  // Visits the owner's cells of a slab (its rows: a row lies in one stripe).
-  auto forEachInSlab = [&](int coordinate, const SlotOwner& owner, auto&& visit) {
-    Vec3i idx;
-    idx[axis] = coordinate;
-    const Vec3i& origin = window_.origin();
-    const int inner_end = origin[inner] + window_.size()[inner];
-    const int outer_end = origin[outer] + window_.size()[outer];
-    for (idx[outer] = origin[outer]; idx[outer] < outer_end; ++idx[outer]) {
-      idx[inner] = origin[inner];
-      if (!owner.owns(window_.slotOf(idx))) continue;
-      for (; idx[inner] < inner_end; ++idx[inner]) visit(idx, window_.slotOf(idx));
-    }
-  };
   auto knownIn = [&](int coordinate) -> std::int32_t& {
     return known_in_layer_[axis][static_cast<std::size_t>(coordinate & (side - 1))];
   };
@@ -106,19 +103,21 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
   //    any update of the frame, when the settled cells are the clamped ones.
   const int length = window_.size()[inner];
   const int rows = window_.size()[outer];
-  auto rowIndex = [&](int coordinate, int row) {
-    Vec3i idx;
-    idx[axis] = coordinate;
-    idx[outer] = old_origin[outer] + row;
-    idx[inner] = old_origin[inner];
-    return idx;
+  // Calls visit(row, first) for each row of the slab at `coordinate` that the owner writes,
+  // `first` being the row's first cell (a row lies in one stripe). Only the slide's axis of the
+  // origin moves, so this holds before and after the window moves.
+  auto forEachOwnedRow = [&](int coordinate, const SlotOwner& owner, auto&& visit) {
+    for (int row = 0; row < rows; ++row) {
+      Vec3i first;
+      first[axis] = coordinate;
+      first[outer] = old_origin[outer] + row;
+      first[inner] = old_origin[inner];
+      if (owner.owns(window_.slotOf(first))) visit(row, first);
+    }
   };
   slab_sums_.resize(rows, length, reach);
   team_->run([&](int k) {
-    const SlotOwner& owner = lanes_[static_cast<std::size_t>(k)].owner;
-    for (int row = 0; row < rows; ++row) {
-      Vec3i idx = rowIndex(departing, row);
-      if (!owner.owns(window_.slotOf(idx))) continue;
+    forEachOwnedRow(departing, lanes_[static_cast<std::size_t>(k)].owner, [&](int row, Vec3i idx) {
       slab_sums_.fillRow(row, [&](int i) {
         idx[inner] = old_origin[inner] + i;
         const std::uint32_t slot = window_.slotOf(idx);
@@ -133,58 +132,52 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
         inflation_.resetEntering(slot);
         return state;
       });
-    }
+    });
   });
   // 2. The cells beyond the slab (distance a along the axis, towards the interior) lose what its
   //    known cells contributed: per counter, a sum of row segments of the slab (SlabSums). Each
   //    member computes and applies them for its own rows.
   if (knownIn(departing) > 0) {
-    const auto& sections = slide_sections_[static_cast<std::size_t>(2 * axis + (direction > 0 ? 1 : 0))];
+    const auto& sections = slide_sections_[slideIndex(axis, direction)];
     const int beyond = static_cast<int>(sections.size()) - 1;
     team_->run([&](int k) {
       Lane& lane = lanes_[static_cast<std::size_t>(k)];
       lane.withdrawn.assign(3 * static_cast<std::size_t>(length), 0);
-      const std::span<std::int32_t> all(lane.withdrawn);
+      // What a row of cells loses, per kind of SlabSums.
+      auto withdrawn = [&](SlabSums::Kind kind) {
+        return std::span<std::int32_t>(lane.withdrawn)
+            .subspan(static_cast<std::size_t>(kind) * static_cast<std::size_t>(length),
+                     static_cast<std::size_t>(length));
+      };
+      const std::span<std::int32_t> occupied = withdrawn(SlabSums::kOccupied);
+      const std::span<std::int32_t> known = withdrawn(SlabSums::kKnown);
+      const std::span<std::int32_t> free = withdrawn(SlabSums::kFree);
       for (int a = 1; a <= beyond; ++a) {
-        const int coordinate = departing + direction * a;
-        for (int row = 0; row < rows; ++row) {
-          const Vec3i start = rowIndex(coordinate, row);
-          const std::uint32_t row_slot = window_.slotOf(start);
-          if (!lane.owner.owns(row_slot)) continue;
+        forEachOwnedRow(departing + direction * a, lane.owner, [&](int row, const Vec3i& first) {
           bool any = false;
           for (const SlabSection& section : sections[static_cast<std::size_t>(a)]) {
-            const std::span<std::int32_t> out =
-                all.subspan(static_cast<std::size_t>(section.kind) * static_cast<std::size_t>(length),
-                            static_cast<std::size_t>(length));
             for (const SectionRun& run : section.runs) {
               const int from = row - run.outer_offset;
               if (from < 0 || from >= rows || slab_sums_.total(section.kind, from) == 0) continue;
-              slab_sums_.addRunCounts(section.kind, from, run, out);
+              slab_sums_.addRunCounts(section.kind, from, run, withdrawn(section.kind));
               any = true;
             }
           }
-          if (!any) continue;
-          // The row's slots: the row's base plus the inner coordinate's slot (masked: it wraps).
-          const std::uint32_t base =
-              row_slot -
-              static_cast<std::uint32_t>((old_origin[inner] & (length - 1)) * window_.stride(inner));
-          for (int i = 0; i < length; ++i) {
-            const auto at = static_cast<std::size_t>(i);
-            const std::int32_t occupied =
-                all[static_cast<std::size_t>(SlabSums::kOccupied) * static_cast<std::size_t>(length) + at];
-            const std::int32_t known =
-                all[static_cast<std::size_t>(SlabSums::kKnown) * static_cast<std::size_t>(length) + at];
-            const std::int32_t free =
-                all[static_cast<std::size_t>(SlabSums::kFree) * static_cast<std::size_t>(length) + at];
-            if ((occupied | known | free) == 0) continue;
-            const std::uint32_t slot =
-                base +
-                static_cast<std::uint32_t>(((old_origin[inner] + i) & (length - 1)) * window_.stride(inner));
-            inflation_.add(slot, -occupied, known);
-            cells_[slot].n_f = static_cast<std::uint8_t>(cells_[slot].n_f - free);
+          if (!any) return;
+          // The row's slots: its first cell's slot with the inner coordinate's part replaced
+          // (masked: it wraps). Cheaper than a slotOf per cell, which cost ~10 % of a slide.
+          auto innerPart = [&](int coordinate) {
+            return static_cast<std::uint32_t>((coordinate & (length - 1)) * window_.stride(inner));
+          };
+          const std::uint32_t base = window_.slotOf(first) - innerPart(old_origin[inner]);
+          for (std::size_t i = 0; i < occupied.size(); ++i) {
+            if ((occupied[i] | known[i] | free[i]) == 0) continue;
+            const std::uint32_t slot = base + innerPart(old_origin[inner] + static_cast<int>(i));
+            inflation_.add(slot, -occupied[i], known[i]);
+            cells_[slot].n_f = static_cast<std::uint8_t>(cells_[slot].n_f - free[i]);
           }
           std::fill(lane.withdrawn.begin(), lane.withdrawn.end(), 0);
-        }
+        });
       }
     });
     // The known cells of the slab leave the layer counts of the other two axes.
@@ -218,9 +211,12 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
     for (int layer = 1; layer <= layers; ++layer) {
       const int coordinate = entering - direction * layer;
       if (knownIn(coordinate) == 0) continue;
-      forEachInSlab(coordinate, lane.owner, [&](const Vec3i& idx, std::uint32_t slot) {
-        const Occupancy state = model_.classify(cells_[slot].log_odds);
-        if (state != Occupancy::Unknown) lane.known.push_back({idx, state});
+      forEachOwnedRow(coordinate, lane.owner, [&](int, Vec3i idx) {
+        for (int i = 0; i < length; ++i) {
+          idx[inner] = old_origin[inner] + i;
+          const Occupancy state = model_.classify(cells_[window_.slotOf(idx)].log_odds);
+          if (state != Occupancy::Unknown) lane.known.push_back({idx, state});
+        }
       });
     }
   });

@@ -130,7 +130,9 @@ void runRandomFlight(const MapConfig& config, std::uint64_t seed, int frames, bo
   EXPECT_GE(resets, 2);
   EXPECT_GT(changes, 5000u);
   EXPECT_GT(saturated, 0u);
-  if (settles_bricks) EXPECT_GT(passed_over, 0u);
+  if (settles_bricks) {
+    EXPECT_GT(passed_over, 0u);
+  }
 }
 
 }  // namespace

@@ -56,15 +56,12 @@ class SlabSums {
  private:
   // Row r of kind k: stride_ values, value reach_ + i + 1 = cells of the kind among 0 .. i
   // (0 before the row, its total after it).
-  const std::int32_t* sums(Kind kind, int row) const {
-    return values_.data() + (static_cast<std::size_t>(kind) * static_cast<std::size_t>(rows_) +
-                             static_cast<std::size_t>(row)) *
-                                stride_;
-  }
-  std::int32_t* sums(Kind kind, int row) {
-    return values_.data() + (static_cast<std::size_t>(kind) * static_cast<std::size_t>(rows_) +
-                             static_cast<std::size_t>(row)) *
-                                stride_;
+  const std::int32_t* sums(Kind kind, int row) const { return values_.data() + offsetOf(kind, row); }
+  std::int32_t* sums(Kind kind, int row) { return values_.data() + offsetOf(kind, row); }
+  std::size_t offsetOf(Kind kind, int row) const {
+    return (static_cast<std::size_t>(kind) * static_cast<std::size_t>(rows_) +
+            static_cast<std::size_t>(row)) *
+           stride_;
   }
 
   int rows_ = 0;
