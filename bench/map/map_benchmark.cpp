@@ -1,6 +1,7 @@
 #include "map_benchmark.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
@@ -73,6 +74,26 @@ double meanSpeed(const std::vector<msgs::RegisteredFrame>& frames) {
   return first && last->stamp > first->stamp ? path / toSeconds(last->stamp - first->stamp) : 0.0;
 }
 
+// A digest of everything the map holds: the window's place, and every cell's log-odds and
+// counters, in slot order (FNV-1a). Two maps with the same digest hold the same map.
+std::uint64_t digestOf(const mapping::OccupancyMap& map) {
+  std::uint64_t h = 14695981039346656037ull;
+  auto add = [&h](std::int64_t value) {
+    for (int byte = 0; byte < 8; ++byte) {
+      h = (h ^ static_cast<std::uint64_t>((value >> (8 * byte)) & 0xff)) * 1099511628211ull;
+    }
+  };
+  const mapping::RingWindow& w = map.window();
+  for (int a = 0; a < 3; ++a) add(w.origin()[a]);
+  for (std::uint32_t slot = 0; slot < w.cellCount(); ++slot) {
+    const Vec3i idx = w.indexOfSlot(slot);
+    const mapping::CellCounters c = *map.countersOf(idx);
+    add(map.logOdds(idx));
+    add((std::int64_t{c.n_occ} << 32) | (std::int64_t{c.n_unk} << 8) | c.n_f);
+  }
+  return h;
+}
+
 // One replay of the frames through our map.
 struct MapRun {
   std::vector<double> update_ms;
@@ -81,6 +102,7 @@ struct MapRun {
   std::vector<mapping::FrameStats> per_frame;
   std::vector<std::vector<Vec3>> infinite_endpoints;
   std::size_t bytes_per_cell = 0;
+  std::uint64_t digest = 0;  // of the map the last frame left
 };
 
 MapRun replay(const std::vector<msgs::RegisteredFrame>& frames, const mapping::MapConfig& config,
@@ -110,6 +132,7 @@ MapRun replay(const std::vector<msgs::RegisteredFrame>& frames, const mapping::M
       ends.push_back(ray.origin + ray.direction * (config.rays.range_max + kBeyondRange));
     }
   }
+  run.digest = digestOf(map);
   return run;
 }
 
@@ -117,15 +140,15 @@ MapRun replay(const std::vector<msgs::RegisteredFrame>& frames, const mapping::M
 void writeFramesCsv(std::ofstream& out, const std::string& file, const std::vector<msgs::RegisteredFrame>& frames,
                     const std::vector<mapping::FrameStats>& ours, const std::vector<double>& octomap_ms) {
   out << "frame,time_s,update_ms,sliding_ms,ray_casting_ms,infinite_points_ms,inflation_ms,frontiers_ms,"
-         "slabs_slid,cells_traversed,cells_updated,state_changes,infinite_points,blind_points"
+         "slabs_slid,cells_traversed,bricks_passed_over,cells_updated,state_changes,infinite_points,blind_points"
       << (octomap_ms.empty() ? "" : ",octomap_update_ms") << "\n";
   for (std::size_t k = 0; k < ours.size(); ++k) {
     const mapping::FrameStats& s = ours[k];
     const mapping::FrameTimes& t = s.time;
-    out << fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{}", k,
+    out << fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},{}", k,
                        toSeconds(frames[k].stamp - frames.front().stamp), t.total_ms, t.sliding_ms, t.ray_casting_ms,
                        t.infinite_points_ms, t.inflation_ms, t.frontiers_ms, s.slabs_slid, s.cells_traversed,
-                       s.cells_updated, s.state_changes, s.infinite_points, s.blind_points);
+                       s.bricks_passed_over, s.cells_updated, s.state_changes, s.infinite_points, s.blind_points);
     if (!octomap_ms.empty()) out << fmt::format(",{:.4f}", octomap_ms[k]);
     out << "\n";
   }
@@ -189,7 +212,8 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
   j["r_occ_m"] = config.inflation.r_occ;
   j["r_unk_m"] = config.inflation.r_unk;
   // With a team of threads, the same frames again on one thread: what the team buys, and the
-  // check that it leaves the same map (the same state changes in every frame).
+  // check that it leaves the same map (the same state changes in every frame, and at the end
+  // the same log-odds and counters in every cell).
   std::optional<Summary> one_thread;
   if (config.threads > 1) {
     mapping::MapConfig single = config;
@@ -199,7 +223,8 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
     j["update_ms_median_one_thread"] = one_thread->median;
     j["update_ms_p99_one_thread"] = one_thread->p99;
     j["speedup_of_the_threads"] = ratio(one_thread->median, ours.median);
-    j["same_map_as_one_thread"] = std::equal(alone.per_frame.begin(), alone.per_frame.end(), run.per_frame.begin(),
+    j["same_map_as_one_thread"] = alone.digest == run.digest &&
+                                  std::equal(alone.per_frame.begin(), alone.per_frame.end(), run.per_frame.begin(),
                                              run.per_frame.end(), [](const auto& a, const auto& b) {
                                                return a.state_changes == b.state_changes;
                                              });

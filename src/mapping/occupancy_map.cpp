@@ -88,6 +88,7 @@ OccupancyMap::OccupancyMap(const MapConfig& config)
     lane.owner = SlotOwner(window_, config_.threads, k);
     lane.hits.resize(lanes_.size());
     lane.crossed.resize(lanes_.size());
+    lane.run_slots.resize(static_cast<std::size_t>(window_.size().sum()) + 1);
   }
   prepareSliding();
   window_.centerOn(Vec3i::Zero());
@@ -175,21 +176,37 @@ void OccupancyMap::update(Cell& cell, std::uint32_t slot, bool hit, Lane& lane) 
 void OccupancyMap::collectRayCells(const Ray& ray, Lane& lane) const {
   const double resolution = config_.resolution;
   std::uint64_t collected = 0;
+  // A run's slots go to a local buffer first and then to their owners in bulk: stored one by one
+  // into the owners' vectors, each slot would make the compiler reload the vectors' ends and the
+  // window's masks (a store may alias them) at every step. The local copy of the window cannot
+  // alias the buffer. A run crosses at most |di| + |dj| + |dk| + 1 cells, fewer than the sum of
+  // the window's sides.
+  const RingWindow window = window_;
+  std::uint32_t* const run_begin = lane.run_slots.data();
   auto collectCells = [&](const Vec3& a, const Vec3& b) {
+    std::uint32_t* out = run_begin;
+    auto collect = [&](const Vec3i& idx) {
+      *out++ = window.slotOf(idx);
+      return true;
+    };
     // The ends lie in the window box; a clipped end on its far faces falls in a cell just outside.
     // The walk stays in the box of its end cells (per axis it moves monotonically from one to
     // the other), so when both are in the window every cell is and the per-cell check is
     // dropped (most runs).
-    auto collect = [&](const Vec3i& idx) {
-      const std::uint32_t slot = window_.slotOf(idx);
-      lane.crossed[lane.owner.ownerOf(slot)].push_back(slot);
-      ++collected;
-      return true;
-    };
-    if (window_.contains(cellIndexOf(a, resolution)) && window_.contains(cellIndexOf(b, resolution))) {
+    if (window.contains(cellIndexOf(a, resolution)) && window.contains(cellIndexOf(b, resolution))) {
       traverseSegment(a, b, resolution, collect);
     } else {
-      traverseSegment(a, b, resolution, [&](const Vec3i& idx) { return !window_.contains(idx) || collect(idx); });
+      traverseSegment(a, b, resolution, [&](const Vec3i& idx) { return !window.contains(idx) || collect(idx); });
+    }
+    collected += static_cast<std::uint64_t>(out - run_begin);
+    // The owner changes only where the run crosses into another stripe: a few times per run.
+    for (const std::uint32_t* first = run_begin; first != out;) {
+      const std::uint32_t owner = lane.owner.ownerOf(*first);
+      const std::uint32_t* last = first + 1;
+      while (last != out && lane.owner.ownerOf(*last) == owner) ++last;
+      std::vector<std::uint32_t>& to = lane.crossed[owner];
+      to.insert(to.end(), first, last);
+      first = last;
     }
   };
   // The ray walks the bricks first. A settled brick (each cell at the free clamp or already
@@ -234,7 +251,7 @@ void OccupancyMap::collectRayCells(const Ray& ray, Lane& lane) const {
     collectCells(run_start, t_in > t_out ? ray.end : ray.origin + t_out * d);
   };
   traverseSegment(ray.origin, ray.end, brick_size, [&](const Vec3i& brick) {
-    if (brickSettled(window_.brickSlotOf(brick))) {
+    if (brickSettled(window.brickSlotOf(brick))) {
       if (in_run) endRun();
       ++passed_over;
     } else {

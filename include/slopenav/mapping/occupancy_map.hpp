@@ -134,6 +134,7 @@ class OccupancyMap final : public MapQuery {
     // cross: written by this member, then read by the owner.
     std::vector<std::vector<std::uint32_t>> hits;
     std::vector<std::vector<std::uint32_t>> crossed;
+    std::vector<std::uint32_t> run_slots;  // the cells of the run of a ray being walked
     std::vector<StateChange> changes;  // of the cells this member updated
     std::vector<InfiniteRay> infinite;
     std::vector<KnownCell> known;      // its known cells near the entering face of a slide
