@@ -128,6 +128,7 @@ void OccupancyMap::slideOneSlab(int axis, int direction) {
           --saturated_cells_[brick];
           --settled_cells_[brick];
         }
+        if (state == Occupancy::Occupied) --occupied_cells_[window_.brickOfSlot(slot)];
         cell = Cell{};
         inflation_.resetEntering(slot);
         return state;

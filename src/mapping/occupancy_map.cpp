@@ -56,6 +56,62 @@ void addCounts(FrameStats& total, const FrameStats& part) {
   for (const auto count : kCounts) total.*count += part.*count;
 }
 
+// Walks the segment [a, b] brick by brick (bricks of `brick_size`): passes over the bricks
+// `pass_over` accepts and calls walk_run(from, to) on the stretch of the segment through each run
+// of other bricks. Returns the number of bricks passed over. Where a brick boundary cannot be
+// located (the segment grazes an edge) the stretch is extended, which only adds cells the segment
+// crosses anyway.
+template <typename PassOver, typename WalkRun>
+std::uint64_t walkBrickRuns(const Vec3& a, const Vec3& b, double brick_size, PassOver&& pass_over, WalkRun&& walk_run) {
+  const Vec3 d = b - a;
+  // Where the segment enters and leaves a brick (slab method with the inverse direction; an axis
+  // the segment does not move along never bounds it).
+  Vec3 inverse;
+  for (int axis = 0; axis < 3; ++axis) inverse[axis] = d[axis] != 0.0 ? 1.0 / d[axis] : 0.0;
+  auto enterAndLeave = [&](const Vec3i& brick, double& t_in, double& t_out) {
+    t_in = 0.0;
+    t_out = 1.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (d[axis] == 0.0) continue;
+      const double t_lo = (brick[axis] * brick_size - a[axis]) * inverse[axis];
+      const double t_hi = ((brick[axis] + 1) * brick_size - a[axis]) * inverse[axis];
+      t_in = std::max(t_in, std::min(t_lo, t_hi));
+      t_out = std::min(t_out, std::max(t_lo, t_hi));
+    }
+  };
+  // Most bricks are passed over or extend a run, so that is all the visitor of the brick walk
+  // does; starting and ending a run are the rare cases.
+  bool in_run = false;
+  std::uint64_t passed_over = 0;
+  Vec3 run_start = a;
+  Vec3i last_in_run = Vec3i::Zero();
+  auto startRun = [&](const Vec3i& brick) {
+    in_run = true;
+    double t_in, t_out;
+    enterAndLeave(brick, t_in, t_out);
+    // The bricks before a run are all passed over: with none yet, the run starts the segment.
+    run_start = passed_over == 0 || t_in > t_out ? a : a + t_in * d;
+  };
+  auto endRun = [&] {
+    in_run = false;
+    double t_in, t_out;
+    enterAndLeave(last_in_run, t_in, t_out);
+    walk_run(run_start, t_in > t_out ? b : a + t_out * d);
+  };
+  traverseSegment(a, b, brick_size, [&](const Vec3i& brick) {
+    if (pass_over(brick)) {
+      if (in_run) endRun();
+      ++passed_over;
+    } else {
+      if (!in_run) startRun(brick);
+      last_in_run = brick;
+    }
+    return true;
+  });
+  if (in_run) walk_run(run_start, b);
+  return passed_over;
+}
+
 }  // namespace
 
 std::string_view toString(FrameRejection rejection) {
@@ -80,6 +136,7 @@ OccupancyMap::OccupancyMap(const MapConfig& config)
       cells_(window_.cellCount()),
       saturated_cells_(window_.brickCount(), 0),
       settled_cells_(window_.brickCount(), 0),
+      occupied_cells_(window_.brickCount(), 0),
       team_(std::make_unique<TaskTeam>(config_.threads)),
       lanes_(static_cast<std::size_t>(config_.threads)) {
   for (int axis = 0; axis < 3; ++axis) known_in_layer_[axis].assign(static_cast<std::size_t>(window_.size()[axis]), 0);
@@ -100,6 +157,7 @@ void OccupancyMap::reset(const Vec3& center) {
   std::fill(cells_.begin(), cells_.end(), Cell{});
   std::fill(saturated_cells_.begin(), saturated_cells_.end(), 0);
   std::fill(settled_cells_.begin(), settled_cells_.end(), 0);
+  std::fill(occupied_cells_.begin(), occupied_cells_.end(), 0);
   for (auto& layers : known_in_layer_) std::fill(layers.begin(), layers.end(), 0);
   inflation_.resetAll();
 }
@@ -171,6 +229,10 @@ void OccupancyMap::update(Cell& cell, std::uint32_t slot, bool hit, Lane& lane) 
   const Occupancy from = model_.classify(before);
   const Occupancy to = model_.classify(after);
   if (from != to) lane.changes.push_back({slot, from, to});
+  if ((from == Occupancy::Occupied) != (to == Occupancy::Occupied)) {
+    std::uint8_t& n = occupied_cells_[brick];
+    n = static_cast<std::uint8_t>(to == Occupancy::Occupied ? n + 1 : n - 1);
+  }
 }
 
 void OccupancyMap::collectRayCells(const Ray& ray, Lane& lane) const {
@@ -211,56 +273,11 @@ void OccupancyMap::collectRayCells(const Ray& ray, Lane& lane) const {
   };
   // The ray walks the bricks first. A settled brick (each cell at the free clamp or already
   // updated in this frame, as close to the sensor, where the rays of a frame converge) cannot
-  // change under a miss, so it is passed over; each run of other bricks is walked cell by cell. Where
-  // a brick boundary cannot be located (a ray grazing an edge) the run is extended, which only
-  // adds cells that a miss leaves unchanged or that the ray crosses anyway.
-  const double brick_size = resolution * RingWindow::kBrickSide;
-  const Vec3 d = ray.end - ray.origin;
-  // Where the ray enters and leaves a brick (slab method with the inverse direction; an axis
-  // the ray does not move along never bounds it).
-  Vec3 inverse;
-  for (int a = 0; a < 3; ++a) inverse[a] = d[a] != 0.0 ? 1.0 / d[a] : 0.0;
-  auto enterAndLeave = [&](const Vec3i& brick, double& t_in, double& t_out) {
-    t_in = 0.0;
-    t_out = 1.0;
-    for (int a = 0; a < 3; ++a) {
-      if (d[a] == 0.0) continue;
-      const double t_lo = (brick[a] * brick_size - ray.origin[a]) * inverse[a];
-      const double t_hi = ((brick[a] + 1) * brick_size - ray.origin[a]) * inverse[a];
-      t_in = std::max(t_in, std::min(t_lo, t_hi));
-      t_out = std::min(t_out, std::max(t_lo, t_hi));
-    }
-  };
-  // Most bricks are passed over (settled, outside a run) or extend a run, so that is all the
-  // visitor of the brick walk does; starting and ending a run are the rare cases.
-  bool in_run = false;
-  std::uint64_t passed_over = 0;
-  Vec3 run_start = ray.origin;
-  Vec3i last_in_run = Vec3i::Zero();
-  auto startRun = [&](const Vec3i& brick) {
-    in_run = true;
-    double t_in, t_out;
-    enterAndLeave(brick, t_in, t_out);
-    // The bricks before a run are all passed over: with none yet, the run starts the ray.
-    run_start = passed_over == 0 || t_in > t_out ? ray.origin : ray.origin + t_in * d;
-  };
-  auto endRun = [&] {
-    in_run = false;
-    double t_in, t_out;
-    enterAndLeave(last_in_run, t_in, t_out);
-    collectCells(run_start, t_in > t_out ? ray.end : ray.origin + t_out * d);
-  };
-  traverseSegment(ray.origin, ray.end, brick_size, [&](const Vec3i& brick) {
-    if (brickSettled(window.brickSlotOf(brick))) {
-      if (in_run) endRun();
-      ++passed_over;
-    } else {
-      if (!in_run) startRun(brick);
-      last_in_run = brick;
-    }
-    return true;
-  });
-  if (in_run) collectCells(run_start, ray.end);
+  // change under a miss, so it is passed over; each run of other bricks is walked cell by cell
+  // (an extended run only adds cells that a miss leaves unchanged or that the ray crosses anyway).
+  const std::uint64_t passed_over = walkBrickRuns(ray.origin, ray.end, resolution * RingWindow::kBrickSide,
+                                                  [&](const Vec3i& brick) { return brickSettled(window.brickSlotOf(brick)); },
+                                                  collectCells);
   lane.counts.bricks_passed_over += passed_over;
   lane.counts.cells_traversed += collected;
 }
@@ -293,12 +310,18 @@ void OccupancyMap::applyMisses(std::span<const std::uint32_t> slots, Lane& lane)
 
 bool OccupancyMap::occupiedAlong(Vec3 a, Vec3 b) const {
   if (!clipSegmentToBox(a, b, windowBounds())) return false;
+  // Bricks without an Occupied cell are passed over, and every brick once one is found.
   bool found = false;
-  traverseSegment(a, b, config_.resolution, [&](const Vec3i& idx) {
-    if (!window_.contains(idx)) return false;
-    found = model_.classify(cells_[window_.slotOf(idx)].log_odds) == Occupancy::Occupied;
-    return !found;
-  });
+  walkBrickRuns(a, b, config_.resolution * RingWindow::kBrickSide,
+                [&](const Vec3i& brick) { return found || occupied_cells_[window_.brickSlotOf(brick)] == 0; },
+                [&](const Vec3& from, const Vec3& to) {
+                  traverseSegment(from, to, config_.resolution, [&](const Vec3i& idx) {
+                    // A clipped end on the window's far faces falls in a cell just outside.
+                    found = window_.contains(idx) &&
+                            model_.classify(cells_[window_.slotOf(idx)].log_odds) == Occupancy::Occupied;
+                    return !found;
+                  });
+                });
   return found;
 }
 

@@ -100,7 +100,7 @@ void runRandomFlight(const MapConfig& config, std::uint64_t seed, int frames, bo
   ReferenceMap reference(config);
   RandomFlight flight(seed);
   int slides = 0, resets = 0;
-  std::size_t changes = 0, passed_over = 0, saturated = 0;
+  std::size_t changes = 0, passed_over = 0, saturated = 0, blind = 0;
   for (int k = 0; k < frames; ++k) {
     const auto frame = flight.next(pattern);
     const FrameStats s = map.insertFrame(frame, pattern);
@@ -108,14 +108,17 @@ void runRandomFlight(const MapConfig& config, std::uint64_t seed, int frames, bo
     resets += s.map_reset ? 1 : 0;
     changes += s.state_changes;
     passed_over += s.bricks_passed_over;
+    blind += s.blind_points;
     // A reset clears the map before the frame is fused, even where the new window overlaps the
     // old one (small windows, where the sensor steps out of the window without a jump).
     if (s.map_reset) reference.clear();
     reference.insert(frame, pattern, map.window());
     const RingWindow& w = map.window();
     int mismatches = 0;
+    std::vector<int> occupied_in_brick(w.brickCount(), 0);
     for (std::uint32_t slot = 0; slot < w.cellCount(); ++slot) {
       const Vec3i idx = w.indexOfSlot(slot);
+      if (map.occupancy(idx) == Occupancy::Occupied) ++occupied_in_brick[w.brickOfSlot(slot)];
       if (map.logOdds(idx) != reference.valueOf(idx) && ++mismatches <= 3) {
         ADD_FAILURE() << "frame " << k << ", cell " << idx.transpose() << ": " << map.logOdds(idx) << " vs "
                       << reference.valueOf(idx);
@@ -123,6 +126,9 @@ void runRandomFlight(const MapConfig& config, std::uint64_t seed, int frames, bo
       saturated += map.logOdds(idx) == map.model().clampMin() ? 1 : 0;
     }
     ASSERT_EQ(mismatches, 0) << "log-odds after frame " << k;
+    for (std::uint32_t brick = 0; brick < w.brickCount(); ++brick) {
+      ASSERT_EQ(map.occupiedCellsOfBrick(brick), occupied_in_brick[brick]) << "brick " << brick << " after frame " << k;
+    }
     ASSERT_EQ(countCounterMismatches(map), 0) << "counters after frame " << k;
   }
   // The sequence must really exercise what it claims to.
@@ -130,6 +136,10 @@ void runRandomFlight(const MapConfig& config, std::uint64_t seed, int frames, bo
   EXPECT_GE(resets, 2);
   EXPECT_GT(changes, 5000u);
   EXPECT_GT(saturated, 0u);
+  // Blind checks that found an Occupied cell (the walk passes over bricks without one).
+  if (config.infinite_points.enabled) {
+    EXPECT_GT(blind, 0u);
+  }
   if (settles_bricks) {
     EXPECT_GT(passed_over, 0u);
   }

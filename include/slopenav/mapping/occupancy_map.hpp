@@ -100,6 +100,9 @@ class OccupancyMap final : public MapQuery {
   std::optional<CellCounters> countersOf(const Vec3i& idx) const;
   /// Centres of the Occupied cells overlapping `box` (same conventions as collectObstacleCells).
   void collectOccupiedCells(const Box& box, std::vector<Vec3>& out) const;
+  /// How many Occupied cells the slot brick holds, as the map counts them (the blind checks pass
+  /// over the bricks that hold none).
+  int occupiedCellsOfBrick(std::uint32_t brick_slot) const { return occupied_cells_.at(brick_slot); }
   /// The invalid returns of the last frame that were cast as infinite points.
   std::span<const InfiniteRay> lastInfiniteRays() const { return infinite_rays_; }
 
@@ -199,6 +202,8 @@ class OccupancyMap final : public MapQuery {
   static constexpr int kCellsPerBrick = RingWindow::kBrickSide * RingWindow::kBrickSide * RingWindow::kBrickSide;
   std::vector<std::uint8_t> saturated_cells_;
   std::vector<std::uint8_t> settled_cells_;
+  // And how many are Occupied: the blind checks pass over the bricks that hold none.
+  std::vector<std::uint8_t> occupied_cells_;
   // Per axis and slot layer, how many known cells the window's layer holds: sliding skips the
   // layers that hold none.
   std::vector<std::int32_t> known_in_layer_[3];
