@@ -241,8 +241,8 @@ void OccupancyMap::collectRayCells(const Ray& ray, Lane& lane) const {
   // A run's slots go to a local buffer first and then to their owners in bulk: stored one by one
   // into the owners' vectors, each slot would make the compiler reload the vectors' ends and the
   // window's masks (a store may alias them) at every step. The local copy of the window cannot
-  // alias the buffer. A run crosses at most |di| + |dj| + |dk| + 1 cells, fewer than the sum of
-  // the window's sides.
+  // alias the buffer. The cells of a run that lie in the window form a path that is monotonic
+  // per axis, so there are fewer of them than the sum of the window's sides.
   const RingWindow window = window_;
   std::uint32_t* const run_begin = lane.run_slots.data();
   auto collectCells = [&](const Vec3& a, const Vec3& b) {
