@@ -154,6 +154,11 @@ OccupancyMap::OccupancyMap(const MapConfig& config)
 void OccupancyMap::reset(const Vec3& center) {
   if (!withinSaneRange(center)) throw std::invalid_argument("map reset: centre out of any sane range");
   window_.centerOn(cellIndexOf(center, config_.resolution));
+  // A map no frame has written to since it was made or cleared holds only initial values: the
+  // first frame of a flight, outside the window the map was made with, clears nothing (a clear
+  // of the default window takes ~10 ms).
+  if (pristine_) return;
+  pristine_ = true;
   std::fill(cells_.begin(), cells_.end(), Cell{});
   std::fill(saturated_cells_.begin(), saturated_cells_.end(), 0);
   std::fill(settled_cells_.begin(), settled_cells_.end(), 0);
@@ -190,6 +195,7 @@ FrameStats OccupancyMap::insertFrame(const msgs::RegisteredFrame& frame, const m
 
   updateCounters(stats);
   for (const Lane& lane : lanes_) addCounts(stats, lane.counts);
+  if (stats.cells_updated > 0) pristine_ = false;
   last_update_stamp_ = frame.stamp;
   stats.time.total_ms = total.elapsedMs();
   return stats;

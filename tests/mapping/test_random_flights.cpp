@@ -193,6 +193,36 @@ TEST(RandomFlights, ExactWithInfiniteRaysToTheWindowBorder) {
   runRandomFlight(c, 12, 120);
 }
 
+// A fresh map has nothing to clear when its first frame lands outside the window; the map it
+// builds must be the one a map that had to clear builds from the same frame.
+TEST(RandomFlights, AFreshMapFarFromItsWindowBuildsWhatAClearedMapBuilds) {
+  const MapConfig config = smallMapConfig();
+  const msgs::Mid360Pattern pattern;
+  RandomFlight flight(21);
+  OccupancyMap used(config);
+  for (int k = 0; k < 10; ++k) used.insertFrame(flight.next(pattern), pattern);
+  msgs::RegisteredFrame far = flight.next(pattern);
+  const Vec3 shift(50.0, -30.0, 2.0);
+  for (msgs::RegisteredPoint& p : far.points) p.position += shift.cast<float>();
+  for (StampedPose& s : far.sensor_trajectory) s.pose.position += shift;
+  OccupancyMap fresh(config);
+  ASSERT_TRUE(used.insertFrame(far, pattern).map_reset);
+  ASSERT_TRUE(fresh.insertFrame(far, pattern).map_reset);
+  const RingWindow& w = fresh.window();
+  ASSERT_EQ(w.origin(), used.window().origin());
+  int mismatches = 0, known = 0;
+  for (std::uint32_t slot = 0; slot < w.cellCount(); ++slot) {
+    const Vec3i idx = w.indexOfSlot(slot);
+    known += fresh.occupancy(idx) != Occupancy::Unknown ? 1 : 0;
+    if (fresh.logOdds(idx) != used.logOdds(idx) || !(*fresh.countersOf(idx) == *used.countersOf(idx))) ++mismatches;
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(known, 100);  // the frame really built a map
+  for (std::uint32_t brick = 0; brick < w.brickCount(); ++brick) {
+    EXPECT_EQ(fresh.occupiedCellsOfBrick(brick), used.occupiedCellsOfBrick(brick)) << "brick " << brick;
+  }
+}
+
 TEST(RandomFlights, FreshMapIsAllUnknownIncludingTheBorder) {
   const OccupancyMap map(smallMapConfig());
   const auto unknown_ball = ballByDefinition(0.3, 0.1).size();

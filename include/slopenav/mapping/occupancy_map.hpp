@@ -210,6 +210,7 @@ class OccupancyMap final : public MapQuery {
   std::uint8_t frame_stamp_ = 0;
   std::uint32_t stamp_sweep_position_ = 0;
   TimeNs last_update_stamp_ = 0;
+  bool pristine_ = true;  // no cell updated since the map was made or last cleared
 
   // The team that runs the stages of a frame (a unique_ptr keeps the map movable), and one
   // lane per member, kept to avoid allocating in the update.
