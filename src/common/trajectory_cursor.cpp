@@ -40,8 +40,15 @@ Pose TrajectoryCursor::poseAt(TimeNs t) {
   const long segment = seek(t);
   if (segment < 0) return trajectory_.front().pose;
   if (segment >= static_cast<long>(trajectory_.size()) - 1) return trajectory_.back().pose;
-  return interpolate(trajectory_[static_cast<std::size_t>(segment)].pose,
-                     trajectory_[static_cast<std::size_t>(segment + 1)].pose, fractionOf(t));
+  const Pose& a = trajectory_[static_cast<std::size_t>(segment)].pose;
+  const Pose& b = trajectory_[static_cast<std::size_t>(segment + 1)].pose;
+  if (segment != arc_segment_) {
+    arc_ = SlerpArc::between(a.orientation, b.orientation);
+    arc_segment_ = segment;
+  }
+  // slopenav::interpolate with the arc set up once per segment.
+  const double s = fractionOf(t);
+  return {a.position + s * (b.position - a.position), arc_.at(a.orientation, b.orientation, s)};
 }
 
 }  // namespace slopenav

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace slopenav {
 
@@ -35,6 +36,28 @@ Mat3 skew(const Vec3& a) {
 
 Pose interpolate(const Pose& a, const Pose& b, double s) {
   return {a.position + s * (b.position - a.position), a.orientation.slerp(s, b.orientation)};
+}
+
+SlerpArc SlerpArc::between(const Quat& a, const Quat& b) {
+  SlerpArc arc;
+  const double d = a.dot(b);
+  const double abs_d = std::abs(d);
+  arc.sign_b = d < 0.0 ? -1.0 : 1.0;
+  // Eigen's threshold for interpolating linearly.
+  if (abs_d < 1.0 - std::numeric_limits<double>::epsilon()) {
+    arc.theta = std::acos(abs_d);
+    arc.sin_theta = std::sin(arc.theta);
+  }
+  return arc;
+}
+
+Quat SlerpArc::at(const Quat& a, const Quat& b, double s) const {
+  double scale_a = 1.0 - s, scale_b = s;
+  if (theta > 0.0) {
+    scale_a = std::sin((1.0 - s) * theta) / sin_theta;
+    scale_b = std::sin(s * theta) / sin_theta;
+  }
+  return Quat(scale_a * a.coeffs() + (sign_b * scale_b) * b.coeffs());
 }
 
 Pose poseAt(const std::vector<StampedPose>& trajectory, TimeNs t) {

@@ -44,17 +44,22 @@ class SensorPoseAlongTrajectory {
     const long segment = cursor_.seek(t);
     if (segment < 0) return samples_.front().pose.compose(body_from_sensor_);
     if (segment >= static_cast<long>(samples_.size()) - 1) return samples_.back().pose.compose(body_from_sensor_);
-    if (segment != slerp_segment_) setUpSlerp(segment);
     const StampedPose& a = samples_[static_cast<std::size_t>(segment)];
     const StampedPose& b = samples_[static_cast<std::size_t>(segment) + 1];
-    const double s = cursor_.fractionOf(t);
-    double scale_a = 1.0 - s, scale_b = s;
-    if (theta_ > 0.0) {
-      const double x_a = (1.0 - s) * theta_, x_b = s * theta_;
-      scale_a = (theta_ < kSeriesSinLimit ? sinOfSmall(x_a) : std::sin(x_a)) * inv_sin_theta_;
-      scale_b = (theta_ < kSeriesSinLimit ? sinOfSmall(x_b) : std::sin(x_b)) * inv_sin_theta_;
+    if (segment != arc_segment_) {
+      arc_ = SlerpArc::between(a.pose.orientation, b.pose.orientation);
+      inv_sin_theta_ = arc_.theta > 0.0 ? 1.0 / arc_.sin_theta : 1.0;
+      arc_segment_ = segment;
     }
-    const Quat q(scale_a * a.pose.orientation.coeffs() + sign_b_ * scale_b * b.pose.orientation.coeffs());
+    const double s = cursor_.fractionOf(t);
+    const double theta = arc_.theta;
+    double scale_a = 1.0 - s, scale_b = s;
+    if (theta > 0.0) {
+      const double x_a = (1.0 - s) * theta, x_b = s * theta;
+      scale_a = (theta < kSeriesSinLimit ? sinOfSmall(x_a) : std::sin(x_a)) * inv_sin_theta_;
+      scale_b = (theta < kSeriesSinLimit ? sinOfSmall(x_b) : std::sin(x_b)) * inv_sin_theta_;
+    }
+    const Quat q(scale_a * a.pose.orientation.coeffs() + arc_.sign_b * scale_b * b.pose.orientation.coeffs());
     const Pose body{a.pose.position + s * (b.pose.position - a.pose.position), q};
     return body.compose(body_from_sensor_);
   }
@@ -65,29 +70,12 @@ class SensorPoseAlongTrajectory {
     return trajectory;
   }
 
-  // The slerp's constants on the segment [segment, segment + 1], as Eigen's
-  // QuaternionBase::slerp computes them.
-  void setUpSlerp(long segment) {
-    const Quat& qa = samples_[static_cast<std::size_t>(segment)].pose.orientation;
-    const Quat& qb = samples_[static_cast<std::size_t>(segment) + 1].pose.orientation;
-    const double d = qa.dot(qb);
-    const double abs_d = std::abs(d);
-    sign_b_ = d < 0.0 ? -1.0 : 1.0;
-    theta_ = 0.0;
-    if (abs_d < 1.0 - std::numeric_limits<double>::epsilon()) {
-      theta_ = std::acos(abs_d);
-      inv_sin_theta_ = 1.0 / std::sin(theta_);
-    }
-    slerp_segment_ = segment;
-  }
-
   const std::vector<StampedPose>& samples_;
   TrajectoryCursor cursor_;
   Pose body_from_sensor_;
-  long slerp_segment_ = -1;  // the segment the constants below belong to (-1: none yet)
-  double theta_ = 0.0;       // 0: the two orientations are equal to rounding, interpolate linearly
+  long arc_segment_ = -1;  // the segment the arc belongs to (-1: none yet)
+  SlerpArc arc_;
   double inv_sin_theta_ = 1.0;
-  double sign_b_ = 1.0;
 };
 
 }  // namespace

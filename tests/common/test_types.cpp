@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "slopenav/common/pose.hpp"
+#include "slopenav/common/rng.hpp"
 #include "slopenav/common/time.hpp"
 #include "slopenav/common/types.hpp"
 
@@ -33,4 +34,22 @@ TEST(Types, TimeConversionsRound) {
   EXPECT_EQ(periodOf(200.0), 5'000'000);
   EXPECT_EQ(periodOf(30.0), 33'333'333);
   EXPECT_DOUBLE_EQ(toSeconds(250'000'000), 0.25);
+}
+
+// The arc set up once gives Eigen's slerp bit for bit: random pairs, each also against its
+// negation (the shorter way round), an equal pair (the linear case) and nearly equal ones.
+TEST(Types, SlerpArcIsEigensSlerpBitForBit) {
+  Rng rng(4);
+  for (int i = 0; i < 500; ++i) {
+    const Quat a = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized();
+    Quat b = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized();
+    if (i % 5 == 1) b = a;
+    if (i % 5 == 2) b = (a * Quat(Eigen::AngleAxisd(rng.uniform(1e-9, 1e-3), Vec3::UnitZ()))).normalized();
+    for (const Quat& to : {b, Quat(-b.coeffs())}) {
+      const SlerpArc arc = SlerpArc::between(a, to);
+      for (const double s : {0.0, 0.25, rng.uniform(), 1.0}) {
+        ASSERT_EQ(arc.at(a, to, s).coeffs(), a.slerp(s, to).coeffs()) << i << " at " << s;
+      }
+    }
+  }
 }

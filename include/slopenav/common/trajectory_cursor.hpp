@@ -1,7 +1,8 @@
 #pragma once
 // Poses along a stamped trajectory for many increasing times, without a binary search per
-// query: the cursor remembers the samples around the last time and steps forward from them.
-// Its bracketing and interpolation are those of slopenav::poseAt.
+// query: the cursor remembers the samples around the last time and steps forward from them, and
+// the slerp's arc between them. Its bracketing and interpolation are those of slopenav::poseAt,
+// bit for bit.
 
 #include <vector>
 
@@ -26,6 +27,8 @@ class TrajectoryCursor {
  private:
   const std::vector<StampedPose>& trajectory_;
   long segment_ = 0;
+  long arc_segment_ = -1;  // the segment `arc_` belongs to (-1: none yet)
+  SlerpArc arc_;
 };
 
 }  // namespace slopenav
