@@ -225,20 +225,18 @@ void OccupancyMap::update(Cell& cell, std::uint32_t slot, bool hit, Lane& lane) 
   lane.counts.cells_hit += hit ? 1 : 0;
   const LogOdds saturation = model_.clampMin();
   const std::uint32_t brick = window_.brickOfSlot(slot);
-  if ((before == saturation) != (after == saturation)) {
-    std::uint8_t& n = saturated_cells_[brick];
-    n = static_cast<std::uint8_t>(after == saturation ? n + 1 : n - 1);
-  }
+  // A brick count of the cells with a property follows the cell into or out of it.
+  auto follow = [](std::uint8_t& count, bool was, bool is) {
+    if (was != is) count = static_cast<std::uint8_t>(is ? count + 1 : count - 1);
+  };
+  follow(saturated_cells_[brick], before == saturation, after == saturation);
   // Now updated, the cell is settled for the rest of the frame; a cell that was at the clamp
   // already counted as settled.
   if (before != saturation) ++settled_cells_[brick];
   const Occupancy from = model_.classify(before);
   const Occupancy to = model_.classify(after);
   if (from != to) lane.changes.push_back({slot, from, to});
-  if ((from == Occupancy::Occupied) != (to == Occupancy::Occupied)) {
-    std::uint8_t& n = occupied_cells_[brick];
-    n = static_cast<std::uint8_t>(to == Occupancy::Occupied ? n + 1 : n - 1);
-  }
+  follow(occupied_cells_[brick], from == Occupancy::Occupied, to == Occupancy::Occupied);
 }
 
 void OccupancyMap::collectRayCells(const Ray& ray, Lane& lane) const {
