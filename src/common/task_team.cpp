@@ -3,6 +3,11 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__linux__)
+#include <pthread.h>
+#include <sched.h>
+#endif
+
 namespace slopenav {
 
 namespace {
@@ -33,6 +38,15 @@ TaskTeam::TaskTeam(int members) {
   for (int k = 0; k < members; ++k) claimed_[static_cast<std::size_t>(k)].store(0, std::memory_order_relaxed);
   threads_.reserve(static_cast<std::size_t>(members - 1));
   for (int k = 1; k < members; ++k) threads_.emplace_back([this, k] { serve(k); });
+#if defined(__linux__)
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) {
+    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+      if (CPU_ISSET(cpu, &set)) allowed_cpus_.push_back(cpu);
+    }
+  }
+#endif
 }
 
 TaskTeam::~TaskTeam() {
@@ -69,7 +83,24 @@ void TaskTeam::serve(int member) {
   }
 }
 
+void TaskTeam::keepHelpersOffCallersCpu() {
+#if defined(__linux__)
+  if (threads_.empty() || allowed_cpus_.size() < 2) return;
+  const int cpu = sched_getcpu();
+  // One system call per helper when the caller has moved, none otherwise.
+  if (cpu < 0 || cpu == callers_cpu_) return;
+  callers_cpu_ = cpu;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  for (const int allowed : allowed_cpus_) {
+    if (allowed != cpu) CPU_SET(allowed, &set);
+  }
+  for (std::thread& t : threads_) pthread_setaffinity_np(t.native_handle(), sizeof(set), &set);
+#endif
+}
+
 void TaskTeam::run(const std::function<void(int)>& task) {
+  keepHelpersOffCallersCpu();
   for (std::exception_ptr& e : errors_) e = nullptr;
   done_.store(0, std::memory_order_relaxed);
   task_.store(&task, std::memory_order_relaxed);

@@ -10,6 +10,10 @@
 #include <thread>
 #include <vector>
 
+#if defined(__linux__)
+#include <sched.h>
+#endif
+
 using slopenav::TaskTeam;
 
 TEST(TaskTeam, EveryPartRunsOncePerRun) {
@@ -60,6 +64,43 @@ TEST(TaskTeam, AnIdleTeamWakesUpForTheNextRun) {
     team.run([&](int) { ++calls; });
   }
   EXPECT_EQ(calls.load(), 6);
+}
+
+TEST(TaskTeam, AHelperWokenWhileTheCallerWorksRunsOnAnotherCpu) {
+#if defined(__linux__)
+  cpu_set_t allowed;
+  ASSERT_EQ(sched_getaffinity(0, sizeof(allowed), &allowed), 0);
+  if (CPU_COUNT(&allowed) < 2) GTEST_SKIP() << "the process may use one CPU only";
+  TaskTeam team(2);
+  int helper_parts = 0;
+  for (int run = 0; run < 10; ++run) {
+    // Long enough for the helper to stop spinning and block: the run must wake it.
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    int callers_cpu = -1, helpers_cpu = -1;
+    std::thread::id helper;
+    std::atomic<bool> second_started{false};
+    team.run([&](int k) {
+      if (k == 0) {
+        callers_cpu = sched_getcpu();
+        // The caller keeps its CPU busy for a while (but never waits for the other part
+        // unboundedly: the caller may have to run it itself).
+        const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(30);
+        while (!second_started.load() && std::chrono::steady_clock::now() < until) {
+        }
+      } else {
+        second_started.store(true);
+        helpers_cpu = sched_getcpu();
+        helper = std::this_thread::get_id();
+      }
+    });
+    if (helper == std::this_thread::get_id()) continue;  // the caller ran both parts
+    ++helper_parts;
+    EXPECT_NE(helpers_cpu, callers_cpu) << "run " << run;
+  }
+  EXPECT_GT(helper_parts, 0);
+#else
+  GTEST_SKIP() << "CPU placement is only managed on Linux";
+#endif
 }
 
 TEST(TaskTeam, TheLowestPartsExceptionIsRethrownAndTheTeamStaysUsable) {

@@ -9,6 +9,12 @@
 // the others do its part, and a run on a busy machine costs about what one thread would.
 // Between runs the members spin for a few tens of microseconds (the next stage of a computation
 // usually follows at once) and then block, so an idle team costs no CPU.
+//
+// The helpers are kept off the CPU the caller runs on (Linux; when the process may use more than
+// one CPU): woken while the caller works, a helper the scheduler puts on the caller's own CPU waits
+// there until the caller's time slice ends, milliseconds later. That happens where an idle CPU does
+// not count as idle to the scheduler, as on virtual machines whose idle virtual CPUs are reported
+// preempted: there, a team of two woken at the start of each 30 Hz frame was slower than one thread.
 
 #include <atomic>
 #include <cstdint>
@@ -44,6 +50,8 @@ class TaskTeam {
   void serve(int member);
   /// Runs every part of run `run` that `member` can still claim (its own first).
   void work(int member, std::uint64_t run);
+  /// Lets the helpers run on every CPU the process may use except the caller's current one.
+  void keepHelpersOffCallersCpu();
 
   std::atomic<const std::function<void(int)>*> task_{nullptr};
   std::atomic<bool> stopping_{false};
@@ -57,6 +65,10 @@ class TaskTeam {
   std::atomic<std::uint32_t> done_{0};
   std::vector<std::exception_ptr> errors_;  // per part
   std::vector<std::thread> threads_;
+  // The CPUs the process may use (empty where not known), and the caller's CPU the helpers were
+  // last kept off (-1: none yet).
+  std::vector<int> allowed_cpus_;
+  int callers_cpu_ = -1;
 };
 
 }  // namespace slopenav
