@@ -27,6 +27,7 @@ struct BenchMapOptions {
   double speed = 2.0;
   std::int64_t seed = -1;  // -1: the source's own seed
   bool no_octomap = false;
+  bool paced = false;
   int threads = 0;  // 0: the map configuration's
   std::string frames_csv;
 };
@@ -43,6 +44,7 @@ void runBenchMap(const BenchMapOptions& o) {
   MapBenchmarkOptions options;
   options.source = o.source;
   options.run_octomap = !o.no_octomap;
+  options.paced = o.paced;
   options.frames_csv = o.frames_csv;
   nlohmann::json result;
   if (o.source == "simulator") {
@@ -99,6 +101,8 @@ void addBenchMapCommand(CLI::App& bench_group) {
                   "threads of our map (1, 2, 4 or 8; default: the map configuration's); with more than one, the "
                   "frames are replayed on one thread too")
       ->check(CLI::Range(1, 8));
+  cmd->add_flag("--paced", options->paced,
+                "hand the frames to our map at their own rate (30 Hz), as in flight, instead of back to back");
   cmd->add_option("--frames-csv", options->frames_csv,
                   "also write one CSV row per frame (stage times and counts of our map, OctoMap's time) to this file");
   cmd->callback([options] { runBenchMap(*options); });

@@ -1,10 +1,12 @@
 #include "map_benchmark.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
 #include <octomap/OcTree.h>
 
@@ -106,11 +108,13 @@ struct MapRun {
 };
 
 MapRun replay(const std::vector<msgs::RegisteredFrame>& frames, const mapping::MapConfig& config,
-              const msgs::Mid360Pattern& pattern) {
+              const msgs::Mid360Pattern& pattern, bool paced) {
   mapping::OccupancyMap map(config);
   MapRun run;
   run.bytes_per_cell = map.bytesPerCell();
+  const auto start = std::chrono::steady_clock::now();
   for (const msgs::RegisteredFrame& f : frames) {
+    if (paced) std::this_thread::sleep_until(start + std::chrono::nanoseconds(f.stamp - frames.front().stamp));
     const mapping::FrameStats s = map.insertFrame(f, pattern);
     run.update_ms.push_back(s.time.total_ms);
     run.sum.sliding_ms += s.time.sliding_ms;
@@ -165,7 +169,7 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
     csv.open(options.frames_csv);
     if (!csv) throw std::runtime_error(fmt::format("--frames-csv {}: cannot open for writing", options.frames_csv));
   }
-  const MapRun run = replay(frames, config, pattern);
+  const MapRun run = replay(frames, config, pattern, options.paced);
   const std::vector<double>& update_ms = run.update_ms;
   const mapping::FrameTimes& sum = run.sum;
   const double n = std::max<double>(1.0, static_cast<double>(frames.size()));
@@ -204,6 +208,7 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
   j["share_frontiers"] = ratio(sum.frontiers_ms, sum.total_ms);
   j["share_sliding"] = ratio(sum.sliding_ms, sum.total_ms);
   j["map_threads"] = config.threads;
+  j["paced"] = options.paced;
   j["bytes_per_cell"] = run.bytes_per_cell;
   j["window_cells"] = {w.x(), w.y(), w.z()};
   j["window_memory_mb"] = window_cells * static_cast<double>(run.bytes_per_cell) / (1024.0 * 1024.0);
@@ -218,7 +223,7 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
   if (config.threads > 1) {
     mapping::MapConfig single = config;
     single.threads = 1;
-    const MapRun alone = replay(frames, single, pattern);
+    const MapRun alone = replay(frames, single, pattern, options.paced);
     one_thread = summarize(alone.update_ms);
     j["update_ms_median_one_thread"] = one_thread->median;
     j["update_ms_p99_one_thread"] = one_thread->p99;

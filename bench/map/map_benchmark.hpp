@@ -16,6 +16,10 @@ struct MapBenchmarkOptions {
   std::string source = "simulator";  ///< where the frames come from, copied into the JSON
   std::string scenario;              ///< the simulator's scenario, copied into the JSON when set
   bool run_octomap = true;
+  /// Hand the frames to our map at their own rate, as in flight (each at its stamp after the
+  /// first, on the wall clock), instead of back to back: between frames the map's team then idles
+  /// and must wake up, as it does in flight. OctoMap's frames stay back to back.
+  bool paced = false;
   /// When set, one row per frame is written there (CSV with a header): the stage times and
   /// counts of our map (the configured threads) and OctoMap's time when it ran.
   std::string frames_csv;

@@ -27,15 +27,15 @@ check plan qp_ms_median,qp_ms_p99,qp_iterations_median,qp_oracle_max_rel_obj_err
 check lio ate_rmse_m,drift_percent,scan_ms_median,scan_ms_p99,odom_rate_hz,kdtree_total_ms,nanoflann_dynamic_total_ms,kdtree_speedup_vs_nanoflann -- \
   "$slopenav" bench lio --json --max-flight-s 3 --skip-static --kdtree-rounds 30 --kdtree-repetitions 1
 check map frames,points_per_frame,update_ms_median,update_ms_p99,octomap_update_ms_median,speedup_vs_octomap,bytes_per_cell,share_inflation,share_infinite_points,share_frontiers,map_threads,update_ms_median_one_thread,speedup_of_the_threads,speedup_vs_octomap_one_thread -- \
-  "$slopenav" bench map --json --duration 1 --frames-csv "$work/map_frames.csv"
+  "$slopenav" bench map --json --duration 1 --paced --frames-csv "$work/map_frames.csv"
 # One CSV row per frame after the header, each with as many fields as the header; and the team of
-# threads left the same map as one thread (every cell's log-odds and counters).
+# threads left the same map as one thread (every cell's log-odds and counters), with the frames paced as in flight.
 node -e '
   const [csv, json] = process.argv.slice(1).map((f) => require("fs").readFileSync(f, "utf8"));
   const rows = csv.trim().split("\n").map((r) => r.split(","));
-  const { frames, same_map_as_one_thread } = JSON.parse(json);
-  if (same_map_as_one_thread !== true) {
-    console.error("map.json: same_map_as_one_thread is " + same_map_as_one_thread);
+  const { frames, same_map_as_one_thread, paced } = JSON.parse(json);
+  if (same_map_as_one_thread !== true || paced !== true) {
+    console.error("map.json: same_map_as_one_thread is " + same_map_as_one_thread + ", paced is " + paced);
     process.exit(1);
   }
   const bad = rows.slice(1).filter((r) => r.length !== rows[0].length || r.some((v) => v.trim() === "" || !Number.isFinite(Number(v))));
