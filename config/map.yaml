@@ -5,9 +5,9 @@
 resolution: 0.1               # cell side, m; [0.01, 1]
 # Threads that update the map (the caller and threads - 1 of the map's own): 1, 2, 4 or 8, at
 # most the window's y side / 4. The map is the same for any value; only the update time changes:
-# 2 takes 3.8-4.5 ms a frame where 1 takes 6.2-6.6 ms (frames at 30 Hz, a second core free), but
-# ~10 % more than 1 (and a p99 twice as long) when another busy process shares the cores: there,
-# use 1.
+# 2 takes 3.8-4.5 ms a frame where 1 takes 6.2-6.6 ms (frames at 30 Hz, a second core free). When
+# another busy process shares the cores, 2 is no faster than 1 (6.1-8.8 vs 6.6-8.6 ms) and its p99
+# after the first second can be longer (9.6-19.9 vs 10.7-12.8 ms): there, use 1.
 threads: 2
 
 window:
