@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "slopenav/common/stats.hpp"
@@ -256,9 +257,12 @@ TEST_F(CourtyardFlight, RegisteredFramesCarryUndistortedPointsInvalidReturnsAndT
     const Pose truth = flight.at(s.stamp).pose.compose(rig.lidarInImu());
     EXPECT_LT((s.pose.position - truth.position).norm(), 0.03);
   }
-  // World points lie where the beams hit (undistortion and registration together), and each
-  // invalid return's beam, rebuilt from the pattern, points at the empty sky or beyond range.
-  std::vector<double> errors;
+  // Each point is its beam's measurement placed by the frame's own sensor trajectory at its
+  // firing time (undistortion and registration follow the path the frame hands the map, which
+  // takes its ray origins from it); the points lie where the beams hit up to the odometry's
+  // error; and each invalid return's beam, rebuilt from the pattern, points at the empty sky or
+  // beyond range.
+  std::vector<double> errors, off_trajectory;
   std::size_t point = 0, invalid = 0;
   for (std::uint64_t k = first_firing; point < f.points.size() || invalid < f.invalid.size(); ++k) {
     const TimeNs offset = pattern.firingTime(k) - f.timebase_ns;
@@ -267,6 +271,9 @@ TEST_F(CourtyardFlight, RegisteredFramesCarryUndistortedPointsInvalidReturnsAndT
       ASSERT_LT(point, f.points.size());
       ASSERT_EQ(f.points[point].offset_time_ns, offset);
       errors.push_back((f.points[point].position.cast<double>() - *hit).norm());
+      const TimeNs t = f.timebase_ns + offset;
+      const Vec3 measured = flight.at(t).pose.compose(rig.lidarInImu()).inverse().apply(*hit);  // no range noise
+      off_trajectory.push_back((f.points[point].position.cast<double>() - f.sensorPoseAt(t).apply(measured)).norm());
       ++point;
     } else {
       ASSERT_LT(invalid, f.invalid.size());
@@ -275,7 +282,10 @@ TEST_F(CourtyardFlight, RegisteredFramesCarryUndistortedPointsInvalidReturnsAndT
       ++invalid;
     }
   }
-  EXPECT_LT(median(errors), 0.02);
+  // Float rounding of the points is ~3 um here; a frame left distorted is off by centimetres.
+  EXPECT_LT(*std::max_element(off_trajectory.begin(), off_trajectory.end()), 1e-4);
+  // The trajectory is within 3 cm of the truth (above), and so are the points (median ~2 cm).
+  EXPECT_LT(median(errors), 0.03);
   EXPECT_LT(quantile(errors, 0.99), 0.08);
 }
 
