@@ -283,6 +283,7 @@ TEST_F(CourtyardFlight, RegisteredFramesCarryUndistortedPointsInvalidReturnsAndT
     }
   }
   // Float rounding of the points is ~3 um here; a frame left distorted is off by centimetres.
+  ASSERT_FALSE(off_trajectory.empty());
   EXPECT_LT(*std::max_element(off_trajectory.begin(), off_trajectory.end()), 1e-4);
   // The trajectory is within 3 cm of the truth (above), and so are the points (median ~2 cm).
   EXPECT_LT(median(errors), 0.03);
