@@ -270,10 +270,11 @@ TEST_F(CourtyardFlight, RegisteredFramesCarryUndistortedPointsInvalidReturnsAndT
     if (hit) {
       ASSERT_LT(point, f.points.size());
       ASSERT_EQ(f.points[point].offset_time_ns, offset);
-      errors.push_back((f.points[point].position.cast<double>() - *hit).norm());
+      const Vec3 registered = f.points[point].position.cast<double>();
+      errors.push_back((registered - *hit).norm());
       const TimeNs t = f.timebase_ns + offset;
       const Vec3 measured = flight.at(t).pose.compose(rig.lidarInImu()).inverse().apply(*hit);  // no range noise
-      off_trajectory.push_back((f.points[point].position.cast<double>() - f.sensorPoseAt(t).apply(measured)).norm());
+      off_trajectory.push_back((registered - f.sensorPoseAt(t).apply(measured)).norm());
       ++point;
     } else {
       ASSERT_LT(invalid, f.invalid.size());
