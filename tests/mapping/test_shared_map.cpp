@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <optional>
 #include <thread>
 
 #include "map_test_support.hpp"
@@ -34,12 +35,17 @@ TEST(SharedMap, ReadersSeeConsistentMapsWhileTheWriterUpdates) {
   std::atomic<int> inconsistent{0};
   std::atomic<long> reads{0};
 
-  auto reader = [&] {
+  // One reader waits for its views, the other takes them only when the map is free.
+  auto reader = [&](bool waits) {
     TimeNs last_seen = 0;
     std::vector<Vec3> cells;
     while (!done.load()) {
-      const auto view = shared.read();
-      const MapQuery& q = view.query();
+      const auto view = waits ? std::optional(shared.read()) : shared.tryRead();
+      if (!view) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        continue;
+      }
+      const MapQuery& q = view->query();
       const TimeNs stamp = q.lastUpdateStamp();
       if (stamp < last_seen) ++inconsistent;
       last_seen = stamp;
@@ -57,7 +63,7 @@ TEST(SharedMap, ReadersSeeConsistentMapsWhileTheWriterUpdates) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   };
-  std::thread r1(reader), r2(reader);
+  std::thread r1(reader, true), r2(reader, false);
   for (int k = 0; k < kFrames; ++k) {
     msgs::RegisteredFrame f = restingFrame(poseAt(Vec3(0.05, 0.05, 0.05)), k * kFramePeriod);
     addPoint(f, targetOf(k));
@@ -73,4 +79,40 @@ TEST(SharedMap, ReadersSeeConsistentMapsWhileTheWriterUpdates) {
   EXPECT_EQ(view.map().lastUpdateStamp(), kFrames * kFramePeriod);
   for (long k = 0; k < kFrames; ++k) EXPECT_EQ(view.map().occupancy(view.map().indexOf(targetOf(k))), Occupancy::Occupied) << k;
   EXPECT_EQ(countCounterMismatches(view.map()), 0);
+}
+
+TEST(SharedMap, TryReadGivesNoViewWhileTheWriterWaitsInsteadOfWaiting) {
+  const msgs::Mid360Pattern pattern;
+  SharedMap shared(smallMapConfig());
+  auto frameAt = [&](long k) {
+    msgs::RegisteredFrame f = restingFrame(poseAt(Vec3(0.05, 0.05, 0.05)), k * kFramePeriod);
+    addPoint(f, targetOf(k));
+    return f;
+  };
+  shared.insertFrame(frameAt(0), pattern);
+  std::thread writer;
+  {
+    const auto held = shared.read();
+    // Readers share the map.
+    ASSERT_TRUE(shared.tryRead().has_value());
+    writer = std::thread([&] { shared.insertFrame(frameAt(1), pattern); });
+    // Once the writer waits for the view held here, tryRead must refuse rather than queue behind
+    // it: a read() would now wait for ever. Until then it may still give views, all of the first frame.
+    bool refused = false;
+    for (int i = 0; i < 10'000 && !refused; ++i) {
+      if (const auto view = shared.tryRead()) {
+        EXPECT_EQ(view->map().lastUpdateStamp(), kFramePeriod);
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      } else {
+        refused = true;
+      }
+    }
+    EXPECT_TRUE(refused);
+    EXPECT_EQ(held.map().lastUpdateStamp(), kFramePeriod);
+  }
+  writer.join();
+  const auto view = shared.tryRead();
+  ASSERT_TRUE(view.has_value());
+  EXPECT_EQ(view->map().lastUpdateStamp(), 2 * kFramePeriod);
+  EXPECT_EQ(view->map().occupancy(view->map().indexOf(targetOf(1))), Occupancy::Occupied);
 }
