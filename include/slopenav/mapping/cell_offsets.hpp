@@ -16,7 +16,8 @@ class CellOffsets {
  public:
   /// Eight consecutive cells of a row (RingWindow::kRowAxis), starting at a linear offset;
   /// mask[i] is 1 where the i-th of them belongs to the set. The set is the union of its chunks,
-  /// which lets a scatter add a row at once (one SIMD add) instead of cell by cell.
+  /// which lets a scatter add a row with one SIMD add per aligned block of eight it touches (one or
+  /// two) instead of cell by cell.
   struct RowChunk {
     std::int32_t linear;
     std::int32_t y;  ///< the row's offset along y, the slow axis (which member writes it: SlotOwner)

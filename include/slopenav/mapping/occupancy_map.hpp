@@ -67,8 +67,8 @@ class OccupancyMap final : public MapQuery {
   const RingWindow& window() const { return window_; }
   const InflationCounters& inflationCounters() const { return inflation_; }
   /// Memory of the map per cell of the window (all layers): log-odds, frame stamp and N_f in one
-  /// 4-byte cell, the 16-bit inflation counters (the two bytes per 64-cell brick,
-  /// 1/32 byte per cell, are left out).
+  /// 4-byte cell, the 16-bit inflation counters (the three bytes per 64-cell brick,
+  /// 3/64 byte per cell, are left out).
   std::size_t bytesPerCell() const { return sizeof(Cell) + inflation_.bytesPerCell(); }
 
   /// Fuses one registered frame; `pattern` recovers the beams of its invalid returns.
