@@ -24,6 +24,13 @@ constexpr int kFrames = 49;
 // frame crosses it.
 Vec3 targetOf(long k) { return {1.25, -0.55 + 0.2 * static_cast<double>(k % 7), -0.55 + 0.2 * static_cast<double>(k / 7)}; }
 
+// Frame k, its sensor at rest, with its one point on its target.
+msgs::RegisteredFrame frameOf(long k) {
+  msgs::RegisteredFrame f = restingFrame(poseAt(Vec3(0.05, 0.05, 0.05)), k * kFramePeriod);
+  addPoint(f, targetOf(k));
+  return f;
+}
+
 }  // namespace
 
 TEST(SharedMap, ReadersSeeConsistentMapsWhileTheWriterUpdates) {
@@ -65,9 +72,7 @@ TEST(SharedMap, ReadersSeeConsistentMapsWhileTheWriterUpdates) {
   };
   std::thread r1(reader, true), r2(reader, false);
   for (int k = 0; k < kFrames; ++k) {
-    msgs::RegisteredFrame f = restingFrame(poseAt(Vec3(0.05, 0.05, 0.05)), k * kFramePeriod);
-    addPoint(f, targetOf(k));
-    shared.insertFrame(f, pattern);
+    shared.insertFrame(frameOf(k), pattern);
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   while (reads.load() < 100) std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -84,18 +89,13 @@ TEST(SharedMap, ReadersSeeConsistentMapsWhileTheWriterUpdates) {
 TEST(SharedMap, TryReadGivesNoViewWhileTheWriterWaitsInsteadOfWaiting) {
   const msgs::Mid360Pattern pattern;
   SharedMap shared(smallMapConfig());
-  auto frameAt = [&](long k) {
-    msgs::RegisteredFrame f = restingFrame(poseAt(Vec3(0.05, 0.05, 0.05)), k * kFramePeriod);
-    addPoint(f, targetOf(k));
-    return f;
-  };
-  shared.insertFrame(frameAt(0), pattern);
+  shared.insertFrame(frameOf(0), pattern);
   std::thread writer;
   {
     const auto held = shared.read();
     // Readers share the map.
     ASSERT_TRUE(shared.tryRead().has_value());
-    writer = std::thread([&] { shared.insertFrame(frameAt(1), pattern); });
+    writer = std::thread([&] { shared.insertFrame(frameOf(1), pattern); });
     // Once the writer waits for the view held here, tryRead must refuse rather than queue behind
     // it: a read() would now wait for ever. Until then it may still give views, all of the first frame.
     bool refused = false;

@@ -41,8 +41,9 @@ class SharedMap {
    private:
     friend class SharedMap;
     ReadView(std::mutex& gate, std::shared_mutex& mutex, const OccupancyMap& map)
-        : lock_(passGate(gate, mutex)), map_(&map) {}
-    ReadView(std::shared_lock<std::shared_mutex> lock, const OccupancyMap& map) : lock_(std::move(lock)), map_(&map) {}
+        : ReadView(passGate(gate, mutex), map) {}
+    ReadView(std::shared_lock<std::shared_mutex> lock, const OccupancyMap& map)
+        : lock_(std::move(lock)), map_(&map) {}
     static std::shared_lock<std::shared_mutex> passGate(std::mutex& gate, std::shared_mutex& mutex) {
       const std::lock_guard wait_for_writers(gate);
       return std::shared_lock(mutex);
