@@ -1,11 +1,11 @@
 // `slopenav campaign`: many randomized assisted flights and their safety statistics.
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <fstream>
 #include <iostream>
 #include <tuple>
-
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "commands.hpp"
 #include "slopenav/eval/campaign.hpp"
@@ -14,7 +14,8 @@ namespace slopenav::app {
 
 void addCampaignCommand(CLI::App& app, const GlobalOptions& options) {
   struct Options {
-    std::vector<std::string> scenarios{"narrow", "field-nd3", "field-nd6", "field-bnd2", "mavic-bench", "dynamic"};
+    std::vector<std::string> scenarios{"narrow",     "field-nd3",   "field-nd6",
+                                       "field-bnd2", "mavic-bench", "dynamic"};
     int seeds = 10;
     std::string shard = "0/1";
     double duration_s = 60.0;
@@ -24,12 +25,22 @@ void addCampaignCommand(CLI::App& app, const GlobalOptions& options) {
     std::vector<std::filesystem::path> merge;
   };
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("campaign", "randomized assisted flights: collisions per km, clearances, fallbacks");
-  auto* scenarios = cmd->add_option("--scenarios", o->scenarios, "scenarios to randomize")->delimiter(',')->capture_default_str();
-  auto* seeds = cmd->add_option("--seeds", o->seeds, "randomized variants per scenario")->check(CLI::Range(1, 100000))->capture_default_str();
-  auto* shard = cmd->add_option("--shard", o->shard, "i/n: run every n-th flight starting at i (0-based)")->capture_default_str();
-  auto* duration = cmd->add_option("--duration", o->duration_s, "simulated seconds per flight (0: the scenario's)")->capture_default_str();
-  auto* jobs = cmd->add_option("--jobs", o->jobs, "flights run in parallel")->check(CLI::Range(1, 256))->capture_default_str();
+  auto* cmd =
+      app.add_subcommand("campaign", "randomized assisted flights: collisions per km, clearances, fallbacks");
+  auto* scenarios = cmd->add_option("--scenarios", o->scenarios, "scenarios to randomize")
+                        ->delimiter(',')
+                        ->capture_default_str();
+  auto* seeds = cmd->add_option("--seeds", o->seeds, "randomized variants per scenario")
+                    ->check(CLI::Range(1, 100000))
+                    ->capture_default_str();
+  auto* shard = cmd->add_option("--shard", o->shard, "i/n: run every n-th flight starting at i (0-based)")
+                    ->capture_default_str();
+  auto* duration =
+      cmd->add_option("--duration", o->duration_s, "simulated seconds per flight (0: the scenario's)")
+          ->capture_default_str();
+  auto* jobs = cmd->add_option("--jobs", o->jobs, "flights run in parallel")
+                   ->check(CLI::Range(1, 256))
+                   ->capture_default_str();
   auto* out = cmd->add_option("--out", o->out, "folder for each flight's summary.json");
   cmd->add_option("--merge", o->merge,
                   "instead of flying: combine the JSON results of every shard of one campaign into one")
@@ -56,7 +67,8 @@ void addCampaignCommand(CLI::App& app, const GlobalOptions& options) {
     s.scenarios = o->scenarios;
     s.seeds = o->seeds;
     const auto shard = eval::parseShard(o->shard);
-    if (!shard) throw CLI::ValidationError("--shard", fmt::format("expected i/n with 0 <= i < n, got '{}'", o->shard));
+    if (!shard)
+      throw CLI::ValidationError("--shard", fmt::format("expected i/n with 0 <= i < n, got '{}'", o->shard));
     std::tie(s.shard_index, s.shard_count) = *shard;
     s.duration_s = o->duration_s;
     s.jobs = o->jobs;

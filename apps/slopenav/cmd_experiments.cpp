@@ -17,8 +17,11 @@ void addExperimentsCommand(CLI::App& app, const GlobalOptions& options) {
     double duration_scale = 1.0;
   };
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("experiments", "the paper's experiments, reproduced, with tables beside its numbers");
-  cmd->add_option("names", o->names, fmt::format("experiments to run (default all: {})", fmt::join(eval::experimentNames(), ", ")))
+  auto* cmd = app.add_subcommand("experiments",
+                                 "the paper's experiments, reproduced, with tables beside its numbers");
+  cmd->add_option(
+         "names", o->names,
+         fmt::format("experiments to run (default all: {})", fmt::join(eval::experimentNames(), ", ")))
       ->check(CLI::IsMember(eval::experimentNames()));
   cmd->add_option("--out", o->out, "output folder (each flight's report and summary)")->capture_default_str();
   cmd->add_option("--markdown", o->markdown, "the tables as Markdown (default: <out>/experiments.md)");

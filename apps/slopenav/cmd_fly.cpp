@@ -1,11 +1,11 @@
 // `slopenav fly`: the main job — an assisted inspection flight of a scenario with the whole
 // navigation stack in the loop, and its report.
 
-#include <map>
-#include <optional>
-
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+
+#include <map>
+#include <optional>
 
 #include "commands.hpp"
 #include "progress.hpp"
@@ -47,40 +47,46 @@ void runFly(const FlyOptions& o, const GlobalOptions& g) {
 
   const double total_s = o.duration_s > 0.0 ? o.duration_s : scenario.duration_s;
   const std::optional<eval::BaselineMode> baseline = assistants().at(o.assistant);
-  spdlog::info("flying '{}' with {} (seed {}, {} s{}) -> {}", scenario.name, o.assistant, options.seed, total_s,
-               options.ground_truth_odometry && !baseline ? ", GROUND-TRUTH ODOMETRY" : "", o.out.string());
+  spdlog::info("flying '{}' with {} (seed {}, {} s{}) -> {}", scenario.name, o.assistant, options.seed,
+               total_s, options.ground_truth_odometry && !baseline ? ", GROUND-TRUTH ODOMETRY" : "",
+               o.out.string());
   Progress progress(total_s);
   const auto on_progress = [&](const sim::Simulator& sim) {
-    progress.update(toSeconds(sim.now()), fmt::format("{} collisions, battery {:.0f} %", sim.contacts().size(),
-                                                      100.0 * sim.battery().stateOfCharge()));
+    progress.update(toSeconds(sim.now()),
+                    fmt::format("{} collisions, battery {:.0f} %", sim.contacts().size(),
+                                100.0 * sim.battery().stateOfCharge()));
   };
   const eval::FlightResult result =
-      baseline ? eval::flyBaseline(scenario, sim_config, eval::BaselineParams::forMode(*baseline), options, o.out,
-                                   on_progress)
+      baseline ? eval::flyBaseline(scenario, sim_config, eval::BaselineParams::forMode(*baseline), options,
+                                   o.out, on_progress)
                : eval::flyScenario(scenario, sim_config, nav_config, options, o.out, on_progress);
   progress.finish();
   const auto& s = result.summary;
   spdlog::info("{} collisions, d_min {:.2f} m, {:.1f} m flown in {:.0f} s, LIO ATE {} m; report: {}",
                s["collisions"]["count"].get<int>(), s["d_min_m"].is_null() ? 0.0 : s["d_min_m"].get<double>(),
-               s["trajectory_length_m"].get<double>(), s["flight_time_s"].get<double>(), s["ate_rmse_m"].dump(),
-               (o.out / "report.html").string());
+               s["trajectory_length_m"].get<double>(), s["flight_time_s"].get<double>(),
+               s["ate_rmse_m"].dump(), (o.out / "report.html").string());
 }
 
 }  // namespace
 
 void addFlyCommand(CLI::App& app, const GlobalOptions& options) {
   auto o = std::make_shared<FlyOptions>();
-  auto* cmd = app.add_subcommand("fly", "an assisted inspection flight of a scenario with the whole stack, and its report");
-  cmd->add_option("--scenario", o->scenario, "built-in scenario name or a scenario .yaml file")->capture_default_str();
+  auto* cmd = app.add_subcommand(
+      "fly", "an assisted inspection flight of a scenario with the whole stack, and its report");
+  cmd->add_option("--scenario", o->scenario, "built-in scenario name or a scenario .yaml file")
+      ->capture_default_str();
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the flight's random processes (default: the scenario's)");
-  cmd->add_option("--duration", o->duration_s, "simulated seconds (default: the scenario's)")->check(CLI::PositiveNumber);
+  cmd->add_option("--duration", o->duration_s, "simulated seconds (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--avoidance-distance", o->avoidance_distance_m,
                   "obstacle avoidance distance d_0 in m (default: the scenario's)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--ground-truth-odometry", o->ground_truth_odometry,
                 "fly with the simulator's true odometry instead of the LIO (fault isolation)");
-  cmd->add_flag("--inject-latency", o->inject_latency, "delay each module's output by its measured compute time");
+  cmd->add_flag("--inject-latency", o->inject_latency,
+                "delay each module's output by its measured compute time");
   std::vector<std::string> names;
   for (const auto& [name, mode] : assistants()) names.push_back(name);
   cmd->add_option("--assistant", o->assistant,

@@ -1,8 +1,8 @@
 // `slopenav scenarios`: the built-in scenarios.
 
-#include <iostream>
-
 #include <fmt/format.h>
+
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"

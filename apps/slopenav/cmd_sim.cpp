@@ -1,12 +1,12 @@
 // `slopenav sim`: fly the simulator alone in the unassisted mode and record what the drone's
 // sensors produced, with the ground truth.
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 #include <fstream>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 
 #include "commands.hpp"
 #include "progress.hpp"
@@ -23,7 +23,7 @@ struct SimOptions {
   std::string scenario = "narrow";
   double duration_s = 0.0;  // 0: the scenario's own duration
   std::filesystem::path out = "out/sim";
-  std::int64_t seed = -1;   // -1: the scenario's seed
+  std::int64_t seed = -1;  // -1: the scenario's seed
 };
 
 void runSim(const SimOptions& o, const GlobalOptions& g) {
@@ -45,23 +45,26 @@ void runSim(const SimOptions& o, const GlobalOptions& g) {
   const TimeNs truth_period = periodOf(100.0);
   std::size_t frames = 0, imu_samples = 0;
   Progress progress(duration_s);
-  sim::flyUnassisted(sim, fromSeconds(duration_s), 100.0, [&](const sim::Simulator& s, const sim::SensorOutputs& out) {
-    if (s.now() % truth_period == 0) truth.write(s.now(), {s.truthState().position, s.truthState().orientation});
-    if (out.imu) {
-      imu.write(*out.imu);
-      ++imu_samples;
-    }
-    if (out.lidar) {
-      lidar.write(*out.lidar);
-      ++frames;
-    }
-    if (const auto& j = out.joystick) {
-      joystick << fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{:.4f}\n", j->stamp, j->forward, j->left, j->up,
-                              j->yaw, j->mode == msgs::FlightMode::Assisted ? "assisted" : "manual", j->gain_level,
-                              j->gimbal_pitch);
-    }
-    progress.update(toSeconds(s.now()), fmt::format("{} frames, {} contacts", frames, s.contacts().size()));
-  });
+  sim::flyUnassisted(
+      sim, fromSeconds(duration_s), 100.0, [&](const sim::Simulator& s, const sim::SensorOutputs& out) {
+        if (s.now() % truth_period == 0)
+          truth.write(s.now(), {s.truthState().position, s.truthState().orientation});
+        if (out.imu) {
+          imu.write(*out.imu);
+          ++imu_samples;
+        }
+        if (out.lidar) {
+          lidar.write(*out.lidar);
+          ++frames;
+        }
+        if (const auto& j = out.joystick) {
+          joystick << fmt::format(
+              "{},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{:.4f}\n", j->stamp, j->forward, j->left, j->up, j->yaw,
+              j->mode == msgs::FlightMode::Assisted ? "assisted" : "manual", j->gain_level, j->gimbal_pitch);
+        }
+        progress.update(toSeconds(s.now()),
+                        fmt::format("{} frames, {} contacts", frames, s.contacts().size()));
+      });
   progress.finish();
 
   nlohmann::json contacts = nlohmann::json::array();
@@ -71,10 +74,13 @@ void runSim(const SimOptions& o, const GlobalOptions& g) {
                         {"position", {c.drone_position.x(), c.drone_position.y(), c.drone_position.z()}}});
   }
   const nlohmann::json summary = {
-      {"scenario", scenario.name},      {"seed", seed},
+      {"scenario", scenario.name},
+      {"seed", seed},
       {"mode", "unassisted (no obstacle avoidance)"},
-      {"duration_s", toSeconds(sim.now())}, {"lidar_frames", frames},
-      {"imu_samples", imu_samples},     {"imu_acceleration_unit", config.vehicle.imu.output_in_g ? "g" : "m/s^2"},
+      {"duration_s", toSeconds(sim.now())},
+      {"lidar_frames", frames},
+      {"imu_samples", imu_samples},
+      {"imu_acceleration_unit", config.vehicle.imu.output_in_g ? "g" : "m/s^2"},
       {"contacts", contacts},
       {"battery_percent", 100.0 * sim.battery().stateOfCharge()},
       {"files", {"trajectory_truth.tum", "imu.csv", "lidar.bin", "joystick.csv", "world.ply"}}};
@@ -87,9 +93,12 @@ void runSim(const SimOptions& o, const GlobalOptions& g) {
 
 void addSimCommand(CLI::App& app, const GlobalOptions& options) {
   auto o = std::make_shared<SimOptions>();
-  auto* cmd = app.add_subcommand("sim", "fly the simulator unassisted and record its sensors and ground truth");
-  cmd->add_option("--scenario", o->scenario, "built-in scenario name or a scenario .yaml file")->capture_default_str();
-  cmd->add_option("--duration", o->duration_s, "simulated seconds (default: the scenario's)")->check(CLI::PositiveNumber);
+  auto* cmd =
+      app.add_subcommand("sim", "fly the simulator unassisted and record its sensors and ground truth");
+  cmd->add_option("--scenario", o->scenario, "built-in scenario name or a scenario .yaml file")
+      ->capture_default_str();
+  cmd->add_option("--duration", o->duration_s, "simulated seconds (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the flight's random processes (default: the scenario's)");
   cmd->callback([o, &options] { runSim(*o, options); });

@@ -2,9 +2,8 @@
 // The subcommands of the `slopenav` program. Each lives in its own file and registers itself on
 // the parent it is given; a command's callback throws on failure and main() reports the error.
 
-#include <filesystem>
-
 #include <CLI/CLI.hpp>
+#include <filesystem>
 
 namespace slopenav::app {
 

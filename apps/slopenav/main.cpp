@@ -1,10 +1,10 @@
 // slopenav: the command-line program. `slopenav --help` lists the subcommands.
 
-#include <cstdio>
-#include <exception>
-
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <exception>
 
 #include "bench_lio.hpp"
 #include "bench_map.hpp"

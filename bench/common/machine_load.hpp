@@ -3,7 +3,6 @@
 // so every benchmark prints the load beside its figures.
 
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 namespace slopenav::bench {

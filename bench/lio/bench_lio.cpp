@@ -1,10 +1,10 @@
 #include "bench_lio.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 
 #include "bench_lio_estimator.hpp"
 #include "kdtree_bench.hpp"
@@ -43,11 +43,13 @@ void runBenchLio(BenchLioOptions o, const std::filesystem::path& config_dir) {
     const nlohmann::json e = benchLioEstimator(o.estimator);
     result.update(e);
     met["ate_rmse_m"] = e["ate_rmse_m"].is_number() && e["ate_rmse_m"].get<double>() < kAteTargetM;
-    met["scan_ms_median"] = e["scan_ms_median"].is_number() && e["scan_ms_median"].get<double>() < kScanMedianTargetMs;
+    met["scan_ms_median"] =
+        e["scan_ms_median"].is_number() && e["scan_ms_median"].get<double>() < kScanMedianTargetMs;
     met["odom_rate_hz"] = e["odom_rate_hz"].get<double>() >= kOdometryRateTargetHz;
   }
   if (!o.skip_kdtree) {
-    spdlog::info("bench lio: kd-tree against nanoflann{}", o.skip_static ? " (without the static rebuild)" : "");
+    spdlog::info("bench lio: kd-tree against nanoflann{}",
+                 o.skip_static ? " (without the static rebuild)" : "");
     const nlohmann::json k = benchKdTree(o.kdtree);
     for (const char* key : {"kdtree_total_ms", "nanoflann_dynamic_total_ms", "nanoflann_static_total_ms",
                             "kdtree_speedup_vs_nanoflann", "knn_mismatches_vs_bruteforce"}) {
@@ -55,7 +57,8 @@ void runBenchLio(BenchLioOptions o, const std::filesystem::path& config_dir) {
     }
     result["kdtree"] = k;
     met["kdtree_speedup_vs_nanoflann"] =
-        k.at("kdtree_speedup_vs_nanoflann").get<double>() >= kKdTreeSpeedupTarget && k.at("knn_mismatches_vs_bruteforce") == 0;
+        k.at("kdtree_speedup_vs_nanoflann").get<double>() >= kKdTreeSpeedupTarget &&
+        k.at("knn_mismatches_vs_bruteforce") == 0;
   }
   result["targets"] = targets;
   result["targets_met"] = met;
@@ -73,7 +76,8 @@ void addBenchLioCommand(CLI::App& bench_group, const std::filesystem::path& conf
   cmd->add_option("--seed", options->estimator.seed, "seed of the simulator's noise, wind and pilot");
   cmd->add_option("--max-flight-s", options->estimator.max_flight_s, "cut every flight to this many seconds")
       ->check(CLI::Range(2.0, 1000.0));
-  cmd->add_option("--tum-dir", options->estimator.tum_dir, "write the estimated and true trajectories here (TUM)");
+  cmd->add_option("--tum-dir", options->estimator.tum_dir,
+                  "write the estimated and true trajectories here (TUM)");
   cmd->add_flag("--skip-static", options->skip_static, "skip the kd-tree's static nanoflann peer (~30 s)");
   cmd->add_flag("--skip-flights", options->skip_flights, "only the kd-tree part");
   cmd->add_flag("--skip-kdtree", options->skip_kdtree, "only the flights");

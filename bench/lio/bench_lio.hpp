@@ -3,9 +3,8 @@
 // simulated flights (estimator/) and the incremental kd-tree against nanoflann (kdtree/), in
 // one run, one JSON object on stdout.
 
-#include <filesystem>
-
 #include <CLI/CLI.hpp>
+#include <filesystem>
 
 namespace slopenav::bench {
 

@@ -1,10 +1,10 @@
 #include "bench_map.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <iostream>
 #include <memory>
 #include <string>
-
-#include <spdlog/spdlog.h>
 
 #include "machine_load.hpp"
 #include "map_benchmark.hpp"
@@ -62,7 +62,8 @@ void runBenchMap(const BenchMapOptions& o) {
   } else {
     const ConfigNode lidar_node = ConfigNode::loadFile(o.lidar_config);
     msgs::Mid360PatternConfig pattern_config;
-    if (auto p = lidar_node.optionalChild("pattern")) pattern_config = msgs::Mid360PatternConfig::fromYaml(*p);
+    if (auto p = lidar_node.optionalChild("pattern"))
+      pattern_config = msgs::Mid360PatternConfig::fromYaml(*p);
     const msgs::Mid360Pattern pattern(pattern_config);
     SyntheticFlightConfig flight;
     if (o.duration > 0.0) flight.duration = o.duration;
@@ -85,26 +86,36 @@ void addBenchMapCommand(CLI::App& bench_group) {
   cmd->add_option("--source", options->source,
                   "frames from a flight recorded in the simulator, or from the synthetic stand of trunks")
       ->check(CLI::IsMember({"simulator", "synthetic"}));
-  cmd->add_option("--scenario", options->scenario, "simulator source: scenario name or file")->capture_default_str();
-  cmd->add_option("--config-dir", options->config_dir, "simulator source: configuration folder (vehicle, lidar, scenarios)")
+  cmd->add_option("--scenario", options->scenario, "simulator source: scenario name or file")
+      ->capture_default_str();
+  cmd->add_option("--config-dir", options->config_dir,
+                  "simulator source: configuration folder (vehicle, lidar, scenarios)")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--map-config", options->map_config, "map configuration file")->check(CLI::ExistingFile);
-  cmd->add_option("--lidar-config", options->lidar_config, "synthetic source: LiDAR configuration file (scan pattern)")
+  cmd->add_option("--lidar-config", options->lidar_config,
+                  "synthetic source: LiDAR configuration file (scan pattern)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--duration", options->duration,
-                  "flight length, s (0: the scenario's longest straight run at --speed; 6 s for the synthetic source)")
+  cmd->add_option(
+         "--duration", options->duration,
+         "flight length, s (0: the scenario's longest straight run at --speed; 6 s for the synthetic source)")
       ->check(CLI::Range(0.0, 600.0));
-  cmd->add_option("--speed", options->speed, "flight speed, m/s")->check(CLI::Range(0.1, 20.0))->capture_default_str();
-  cmd->add_option("--seed", options->seed, "seed of the flight (-1: the scenario's or the synthetic scene's own)");
+  cmd->add_option("--speed", options->speed, "flight speed, m/s")
+      ->check(CLI::Range(0.1, 20.0))
+      ->capture_default_str();
+  cmd->add_option("--seed", options->seed,
+                  "seed of the flight (-1: the scenario's or the synthetic scene's own)");
   cmd->add_flag("--no-octomap", options->no_octomap, "skip the OctoMap peer");
-  cmd->add_option("--threads", options->threads,
-                  "threads of our map (1, 2, 4 or 8; default: the map configuration's); with more than one, the "
-                  "frames are replayed on one thread too")
+  cmd->add_option(
+         "--threads", options->threads,
+         "threads of our map (1, 2, 4 or 8; default: the map configuration's); with more than one, the "
+         "frames are replayed on one thread too")
       ->check(CLI::Range(1, 8));
-  cmd->add_flag("--paced", options->paced,
-                "hand the frames to our map at their own rate (30 Hz), as in flight, instead of back to back");
-  cmd->add_option("--frames-csv", options->frames_csv,
-                  "also write one CSV row per frame (stage times and counts of our map, OctoMap's time) to this file");
+  cmd->add_flag(
+      "--paced", options->paced,
+      "hand the frames to our map at their own rate (30 Hz), as in flight, instead of back to back");
+  cmd->add_option(
+      "--frames-csv", options->frames_csv,
+      "also write one CSV row per frame (stage times and counts of our map, OctoMap's time) to this file");
   cmd->callback([options] { runBenchMap(*options); });
 }
 

@@ -1,5 +1,9 @@
 #include "map_benchmark.hpp"
 
+#include <fmt/format.h>
+#include <octomap/OcTree.h>
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -7,11 +11,6 @@
 #include <optional>
 #include <stdexcept>
 #include <thread>
-
-#include <octomap/OcTree.h>
-
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "slopenav/common/stats.hpp"
 #include "slopenav/common/stopwatch.hpp"
@@ -32,7 +31,8 @@ struct OctomapRun {
 };
 
 OctomapRun runOctomap(const std::vector<msgs::RegisteredFrame>& frames,
-                      const std::vector<std::vector<Vec3>>& infinite_endpoints, const mapping::MapConfig& config) {
+                      const std::vector<std::vector<Vec3>>& infinite_endpoints,
+                      const mapping::MapConfig& config) {
   octomap::OcTree tree(config.resolution);
   const mapping::ProbabilityConfig& p = config.probability;
   tree.setProbHit(p.p_hit);
@@ -47,10 +47,12 @@ OctomapRun runOctomap(const std::vector<msgs::RegisteredFrame>& frames,
     cloud.clear();
     cloud.reserve(f.points.size() + infinite_endpoints[k].size());
     for (const auto& pt : f.points) cloud.push_back(pt.position.x(), pt.position.y(), pt.position.z());
-    for (const Vec3& e : infinite_endpoints[k]) cloud.push_back(static_cast<float>(e.x()), static_cast<float>(e.y()), static_cast<float>(e.z()));
+    for (const Vec3& e : infinite_endpoints[k])
+      cloud.push_back(static_cast<float>(e.x()), static_cast<float>(e.y()), static_cast<float>(e.z()));
     run.rays += cloud.size();
     const Vec3& o = f.sensor_trajectory.back().pose.position;
-    const octomap::point3d origin(static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z()));
+    const octomap::point3d origin(static_cast<float>(o.x()), static_cast<float>(o.y()),
+                                  static_cast<float>(o.z()));
     const Stopwatch sw;
     tree.insertPointCloud(cloud, origin, config.rays.range_max, false, false);
     run.update_ms.push_back(sw.elapsedMs());
@@ -114,7 +116,8 @@ MapRun replay(const std::vector<msgs::RegisteredFrame>& frames, const mapping::M
   run.bytes_per_cell = map.bytesPerCell();
   const auto start = std::chrono::steady_clock::now();
   for (const msgs::RegisteredFrame& f : frames) {
-    if (paced) std::this_thread::sleep_until(start + std::chrono::nanoseconds(f.stamp - frames.front().stamp));
+    if (paced)
+      std::this_thread::sleep_until(start + std::chrono::nanoseconds(f.stamp - frames.front().stamp));
     const mapping::FrameStats s = map.insertFrame(f, pattern);
     run.update_ms.push_back(s.time.total_ms);
     run.sum.sliding_ms += s.time.sliding_ms;
@@ -141,18 +144,21 @@ MapRun replay(const std::vector<msgs::RegisteredFrame>& frames, const mapping::M
 }
 
 // One row per frame: its time from the first frame, our stage times and counts, OctoMap's time.
-void writeFramesCsv(std::ofstream& out, const std::string& file, const std::vector<msgs::RegisteredFrame>& frames,
+void writeFramesCsv(std::ofstream& out, const std::string& file,
+                    const std::vector<msgs::RegisteredFrame>& frames,
                     const std::vector<mapping::FrameStats>& ours, const std::vector<double>& octomap_ms) {
   out << "frame,time_s,update_ms,sliding_ms,ray_casting_ms,infinite_points_ms,inflation_ms,frontiers_ms,"
-         "slabs_slid,cells_traversed,bricks_passed_over,cells_updated,state_changes,infinite_points,blind_points"
+         "slabs_slid,cells_traversed,bricks_passed_over,cells_updated,state_changes,infinite_points,blind_"
+         "points"
       << (octomap_ms.empty() ? "" : ",octomap_update_ms") << "\n";
   for (std::size_t k = 0; k < ours.size(); ++k) {
     const mapping::FrameStats& s = ours[k];
     const mapping::FrameTimes& t = s.time;
     out << fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},{}", k,
-                       toSeconds(frames[k].stamp - frames.front().stamp), t.total_ms, t.sliding_ms, t.ray_casting_ms,
-                       t.infinite_points_ms, t.inflation_ms, t.frontiers_ms, s.slabs_slid, s.cells_traversed,
-                       s.bricks_passed_over, s.cells_updated, s.state_changes, s.infinite_points, s.blind_points);
+                       toSeconds(frames[k].stamp - frames.front().stamp), t.total_ms, t.sliding_ms,
+                       t.ray_casting_ms, t.infinite_points_ms, t.inflation_ms, t.frontiers_ms, s.slabs_slid,
+                       s.cells_traversed, s.bricks_passed_over, s.cells_updated, s.state_changes,
+                       s.infinite_points, s.blind_points);
     if (!octomap_ms.empty()) out << fmt::format(",{:.4f}", octomap_ms[k]);
     out << "\n";
   }
@@ -161,13 +167,15 @@ void writeFramesCsv(std::ofstream& out, const std::string& file, const std::vect
 
 }  // namespace
 
-nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames, const mapping::MapConfig& config,
-                               const msgs::Mid360Pattern& pattern, const MapBenchmarkOptions& options) {
+nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
+                               const mapping::MapConfig& config, const msgs::Mid360Pattern& pattern,
+                               const MapBenchmarkOptions& options) {
   // Opened first: a path that cannot be written fails before the replays, not after them.
   std::ofstream csv;
   if (!options.frames_csv.empty()) {
     csv.open(options.frames_csv);
-    if (!csv) throw std::runtime_error(fmt::format("--frames-csv {}: cannot open for writing", options.frames_csv));
+    if (!csv)
+      throw std::runtime_error(fmt::format("--frames-csv {}: cannot open for writing", options.frames_csv));
   }
   const MapRun run = replay(frames, config, pattern, options.paced);
   const std::vector<double>& update_ms = run.update_ms;
@@ -228,11 +236,10 @@ nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
     j["update_ms_median_one_thread"] = one_thread->median;
     j["update_ms_p99_one_thread"] = one_thread->p99;
     j["speedup_of_the_threads"] = ratio(one_thread->median, ours.median);
-    j["same_map_as_one_thread"] = alone.digest == run.digest &&
-                                  std::equal(alone.per_frame.begin(), alone.per_frame.end(), run.per_frame.begin(),
-                                             run.per_frame.end(), [](const auto& a, const auto& b) {
-                                               return a.state_changes == b.state_changes;
-                                             });
+    j["same_map_as_one_thread"] =
+        alone.digest == run.digest &&
+        std::equal(alone.per_frame.begin(), alone.per_frame.end(), run.per_frame.begin(), run.per_frame.end(),
+                   [](const auto& a, const auto& b) { return a.state_changes == b.state_changes; });
   }
   std::vector<double> octomap_ms;
   if (options.run_octomap) {

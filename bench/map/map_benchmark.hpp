@@ -1,10 +1,9 @@
 #pragma once
 // `slopenav bench map`: our map and OctoMap on the same frames, in the same run.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "slopenav/mapping/map_config.hpp"
 #include "slopenav/msgs/mid360_pattern.hpp"
@@ -34,7 +33,8 @@ struct MapBenchmarkOptions {
 /// frames are also replayed through a map of one thread, for the speedup of the threads, a
 /// ratio to OctoMap (which runs on one thread) thread for thread, and the check that both maps
 /// changed the same cells.
-nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames, const mapping::MapConfig& config,
-                               const msgs::Mid360Pattern& pattern, const MapBenchmarkOptions& options = {});
+nlohmann::json runMapBenchmark(const std::vector<msgs::RegisteredFrame>& frames,
+                               const mapping::MapConfig& config, const msgs::Mid360Pattern& pattern,
+                               const MapBenchmarkOptions& options = {});
 
 }  // namespace slopenav::bench

@@ -1,12 +1,12 @@
 #include "simulated_flight.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
-
-#include <spdlog/spdlog.h>
 
 #include "slopenav/nav/truth_registration.hpp"
 #include "slopenav/sim/scenario.hpp"
@@ -17,7 +17,7 @@ namespace slopenav::bench {
 
 namespace {
 
-constexpr double kMinLegLength = 1e-3;                  // m: shorter legs carry no direction
+constexpr double kMinLegLength = 1e-3;                    // m: shorter legs carry no direction
 const double kCollinearCosine = std::cos(degToRad(1.0));  // legs within 1 deg continue a run
 // The rate of the manual controller in the unassisted mode (as `slopenav sim` flies it).
 constexpr double kControlRateHz = 100.0;
@@ -30,7 +30,8 @@ constexpr double kStickMargin = 1.25;
 std::pair<int, double> gainFor(double speed, const vehicle::ManualFlightParams& flight) {
   int level = static_cast<int>(flight.gain_factors.size()) - 1;
   for (int k = 0; k <= level; ++k) {
-    if (flight.full_stick_speed_mps * flight.gain_factors[static_cast<std::size_t>(k)] >= kStickMargin * speed) {
+    if (flight.full_stick_speed_mps * flight.gain_factors[static_cast<std::size_t>(k)] >=
+        kStickMargin * speed) {
       level = k;
       break;
     }
@@ -68,12 +69,14 @@ SimulatedFlight recordSimulatedFlight(const SimulatedFlightConfig& c) {
   out.run = longestStraightRun(scenario.world.world.route);
   const Vec3 along = out.run.end - out.run.start;
   scenario.world.start_position = out.run.start;
-  scenario.world.start_yaw = std::hypot(along.x(), along.y()) > kMinLegLength ? std::atan2(along.y(), along.x()) : 0.0;
+  scenario.world.start_yaw =
+      std::hypot(along.x(), along.y()) > kMinLegLength ? std::atan2(along.y(), along.x()) : 0.0;
   vehicle::PilotScript& pilot = scenario.pilot;
   pilot.waypoints = {vehicle::PilotWaypoint{out.run.end, 0.0}};
   pilot.segments.clear();
   pilot.speed_mps = c.speed;
-  std::tie(pilot.gain_level, pilot.full_stick_speed_mps) = gainFor(c.speed, sim_config.vehicle.vehicle.manual_flight);
+  std::tie(pilot.gain_level, pilot.full_stick_speed_mps) =
+      gainFor(c.speed, sim_config.vehicle.vehicle.manual_flight);
 
   const std::uint64_t seed = c.seed >= 0 ? static_cast<std::uint64_t>(c.seed) : scenario.world.seed;
   const double duration = c.duration > 0.0 ? c.duration : out.run.length() / std::max(c.speed, 1e-3);
@@ -82,11 +85,13 @@ SimulatedFlight recordSimulatedFlight(const SimulatedFlightConfig& c) {
   sim::Simulator sim(scenario, sim_config, seed);
   out.pattern = sim.lidar().pattern();
   nav::TruthRegistration registration(sim_config.lidar.body_from_lidar);
-  sim::flyUnassisted(sim, fromSeconds(duration), kControlRateHz, [&](const sim::Simulator& s, const sim::SensorOutputs& o) {
-    if (o.imu) registration.addTruth(s.truthOdometry());
-    if (o.lidar) registration.addFrame(*o.lidar);
-    while (auto frame = registration.takeRegistered()) out.frames.push_back(std::move(*frame));
-  });
+  sim::flyUnassisted(sim, fromSeconds(duration), kControlRateHz,
+                     [&](const sim::Simulator& s, const sim::SensorOutputs& o) {
+                       if (o.imu) registration.addTruth(s.truthOdometry());
+                       if (o.lidar) registration.addFrame(*o.lidar);
+                       while (auto frame = registration.takeRegistered())
+                         out.frames.push_back(std::move(*frame));
+                     });
   out.contacts = sim.contacts().size();
   spdlog::info("bench map: recorded {} frames, {} contacts", out.frames.size(), out.contacts);
   return out;

@@ -21,7 +21,8 @@ struct Trunk {
 // Trunks bucketed on a 2-D grid, so that a beam tests only the trunks near its path.
 class Stand {
  public:
-  Stand(const SyntheticFlightConfig& c, double x_min, double x_max) : slope_(std::tan(degToRad(c.slope_deg))) {
+  Stand(const SyntheticFlightConfig& c, double x_min, double x_max)
+      : slope_(std::tan(degToRad(c.slope_deg))) {
     Rng rng(c.seed);
     x0_ = x_min - c.stand_margin;
     y0_ = -c.stand_margin;
@@ -81,7 +82,8 @@ class Stand {
     const int j0 = static_cast<int>(std::floor((t.center.y() - t.radius - y0_) / kBucket));
     const int j1 = static_cast<int>(std::floor((t.center.y() + t.radius - y0_) / kBucket));
     for (int j = std::max(j0, 0); j <= std::min(j1, ny_ - 1); ++j)
-      for (int i = std::max(i0, 0); i <= std::min(i1, nx_ - 1); ++i) buckets_[static_cast<std::size_t>(j * nx_ + i)].push_back(t);
+      for (int i = std::max(i0, 0); i <= std::min(i1, nx_ - 1); ++i)
+        buckets_[static_cast<std::size_t>(j * nx_ + i)].push_back(t);
   }
 
   static std::optional<double> hitTrunk(const Trunk& t, const Vec3& o, const Vec3& d) {
@@ -120,7 +122,8 @@ double blindLossAt(double range) { return range >= 1.0 ? 0.0 : 0.8 - 0.7 * std::
 
 }  // namespace
 
-std::vector<msgs::RegisteredFrame> makeSyntheticFlight(const SyntheticFlightConfig& c, const msgs::Mid360Pattern& pattern) {
+std::vector<msgs::RegisteredFrame> makeSyntheticFlight(const SyntheticFlightConfig& c,
+                                                       const msgs::Mid360Pattern& pattern) {
   const Stand stand(c, 0.0, c.speed * c.duration);
   Rng noise(c.seed ^ 0x5eedULL);
   const TimeNs period = periodOf(c.frame_rate);
@@ -132,9 +135,11 @@ std::vector<msgs::RegisteredFrame> makeSyntheticFlight(const SyntheticFlightConf
     msgs::RegisteredFrame f;
     f.timebase_ns = k * period;
     f.stamp = f.timebase_ns + period;
-    for (TimeNs t = f.timebase_ns; t < f.stamp; t += trajectory_step) f.sensor_trajectory.push_back({t, sensorPoseAt(c, stand, t)});
+    for (TimeNs t = f.timebase_ns; t < f.stamp; t += trajectory_step)
+      f.sensor_trajectory.push_back({t, sensorPoseAt(c, stand, t)});
     f.sensor_trajectory.push_back({f.stamp, sensorPoseAt(c, stand, f.stamp)});
-    for (std::uint64_t j = pattern.firstFiringAtOrAfter(f.timebase_ns); pattern.firingTime(j) < f.stamp; ++j) {
+    for (std::uint64_t j = pattern.firstFiringAtOrAfter(f.timebase_ns); pattern.firingTime(j) < f.stamp;
+         ++j) {
       const TimeNs t = pattern.firingTime(j);
       const int line = pattern.firingLine(j);
       const Pose pose = sensorPoseAt(c, stand, t);

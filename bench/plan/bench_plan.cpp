@@ -1,11 +1,11 @@
 #include "bench_plan.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <iostream>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
+#include <string>
 
 #include "machine_load.hpp"
 #include "plan_frontend_bench.hpp"
@@ -43,7 +43,10 @@ struct BenchPlanOptions {
 class PlanProbe final : public eval::Assistant {
  public:
   PlanProbe(const nav::NavConfig& config, FrontendTimer& frontend, QpRecording& qps)
-      : nav_(config), frontend_(frontend), qps_(qps), frontend_period_(periodOf(config.settings.path_rate_hz)) {}
+      : nav_(config),
+        frontend_(frontend),
+        qps_(qps),
+        frontend_period_(periodOf(config.settings.path_rate_hz)) {}
 
   std::string name() const override { return nav_.name(); }
   void onOutputs(const sim::SensorOutputs& outputs, const sim::Simulator& sim) override {
@@ -59,7 +62,8 @@ class PlanProbe final : public eval::Assistant {
     tick_ms_.push_back(tick_ms);
     const control::Command& solved = *stack.lastCommand();
     if (solved.qp_solves > 0) {
-      qps_.add(stack.controller(), solved, stack.timings().mpc_ms.back(), stack.lastPlan().corridor.corridor.faces.size());
+      qps_.add(stack.controller(), solved, stack.timings().mpc_ms.back(),
+               stack.lastPlan().corridor.corridor.faces.size());
     }
     if (now >= next_frontend_ && stack.odometry() && joystick_) {
       msgs::Odometry at_now = *stack.odometry();
@@ -93,8 +97,8 @@ nlohmann::json benchOnSimulator(const BenchPlanOptions& o, const std::filesystem
   sim::Simulator sim(scenario, sim_config, o.seed);
   eval::RunSettings settings;
   settings.duration = fromSeconds(o.duration_s);
-  spdlog::info("bench plan: flying {} for {:.0f} s with the stack, timing its planning problems", scenario.name,
-               o.duration_s);
+  spdlog::info("bench plan: flying {} for {:.0f} s with the stack, timing its planning problems",
+               scenario.name, o.duration_s);
   const eval::FlightRecord record = eval::flyClosedLoop(sim, probe, settings);
   spdlog::info("bench plan: replaying {} QPs ({} times each, Ipopt on every {}th)", qps.size(), o.replays,
                o.oracle_every);
@@ -128,7 +132,8 @@ nlohmann::json benchSynthetic(const BenchPlanOptions& o, const std::filesystem::
 
 void runBenchPlan(const BenchPlanOptions& o, const std::filesystem::path& config_dir) {
   const nlohmann::json load_before = loadAverage();
-  nlohmann::json result = o.source == "simulator" ? benchOnSimulator(o, config_dir) : benchSynthetic(o, config_dir);
+  nlohmann::json result =
+      o.source == "simulator" ? benchOnSimulator(o, config_dir) : benchSynthetic(o, config_dir);
   result["source"] = o.source;
   result["load_average_before"] = load_before;
   result["load_average_after"] = loadAverage();
@@ -148,19 +153,23 @@ void runBenchPlan(const BenchPlanOptions& o, const std::filesystem::path& config
 
 void addBenchPlanCommand(CLI::App& bench_group, const std::filesystem::path& config_dir) {
   auto options = std::make_shared<BenchPlanOptions>();
-  CLI::App* cmd = bench_group.add_subcommand(
-      "plan", "path search, corridor, QP and whole-tick times on a flight's problems, QP against Ipopt (JSON on stdout)");
+  CLI::App* cmd = bench_group.add_subcommand("plan",
+                                             "path search, corridor, QP and whole-tick times on a flight's "
+                                             "problems, QP against Ipopt (JSON on stdout)");
   cmd->add_flag("--json", options->json, "one-line JSON (the default is indented JSON)");
-  cmd->add_option("--source", options->source,
-                  "problems of a closed-loop flight in the simulator, or of the synthetic forest and approach")
+  cmd->add_option(
+         "--source", options->source,
+         "problems of a closed-loop flight in the simulator, or of the synthetic forest and approach")
       ->check(CLI::IsMember({"simulator", "synthetic"}))
       ->capture_default_str();
-  cmd->add_option("--scenario", options->scenario, "simulator source: scenario name or file")->capture_default_str();
+  cmd->add_option("--scenario", options->scenario, "simulator source: scenario name or file")
+      ->capture_default_str();
   cmd->add_option("--duration", options->duration_s, "simulator source: seconds of flight")
       ->check(CLI::Range(1.0, 3600.0))
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "seed of the flight")->capture_default_str();
-  cmd->add_option("--repetitions", options->repetitions, "timed calls per frontend problem (the median counts)")
+  cmd->add_option("--repetitions", options->repetitions,
+                  "timed calls per frontend problem (the median counts)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--replays", options->replays, "replays of every recorded QP (each tick's median counts)")

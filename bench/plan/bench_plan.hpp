@@ -2,9 +2,8 @@
 // `slopenav bench plan`: the planner's and the controller's compute times on the problems of a
 // flight, and our QP solver against Ipopt on the same QPs.
 
-#include <filesystem>
-
 #include <CLI/CLI.hpp>
+#include <filesystem>
 
 namespace slopenav::bench {
 

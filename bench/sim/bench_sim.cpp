@@ -1,17 +1,16 @@
 #include "bench_sim.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
-
 #include "machine_load.hpp"
-
 #include "slopenav/common/stopwatch.hpp"
 #include "slopenav/sim/unassisted_flight.hpp"
 #include "slopenav/world/world_generator.hpp"
@@ -24,20 +23,21 @@ struct BenchSimOptions {
   bool json = false;
   std::string scenario = std::string(SLOPENAV_CONFIG_DIR) + "/scenarios/mavic-bench.yaml";
   std::string lidar_config = std::string(SLOPENAV_CONFIG_DIR) + "/lidar.yaml";
-  double seconds = 2.0;     // simulated LiDAR time per repetition
-  double speed = 1.0;       // m/s along the scenario's route
-  int repeats = 3;          // the best repetition is reported (the machine may be shared)
+  double seconds = 2.0;  // simulated LiDAR time per repetition
+  double speed = 1.0;    // m/s along the scenario's route
+  int repeats = 3;       // the best repetition is reported (the machine may be shared)
 };
 
 constexpr double kRealSensorPointsPerSecond = 200'000.0;  // the Livox Mid-360
-constexpr double kTargetRealtimeFactor = 20.0;             // one core: campaigns of many flights stay cheap
+constexpr double kTargetRealtimeFactor = 20.0;            // one core: campaigns of many flights stay cheap
 
 /// The body flying the route at constant speed, facing along it.
 class RouteFlight {
  public:
   RouteFlight(std::vector<Vec3> route, double speed) : route_(std::move(route)), speed_(speed) {
     cumulative_.push_back(0.0);
-    for (std::size_t i = 1; i < route_.size(); ++i) cumulative_.push_back(cumulative_.back() + (route_[i] - route_[i - 1]).norm());
+    for (std::size_t i = 1; i < route_.size(); ++i)
+      cumulative_.push_back(cumulative_.back() + (route_[i] - route_[i - 1]).norm());
   }
   Pose bodyAt(TimeNs t) const {
     const double s = std::min(cumulative_.back(), speed_ * toSeconds(t));
@@ -71,9 +71,11 @@ double patternCoverage(const msgs::Mid360Pattern& pattern, double duration_s) {
     const double el = std::asin(std::clamp(d.z(), -1.0, 1.0));
     const int a = std::clamp(static_cast<int>(az / bin), 0, az_bins - 1);
     const int e = std::clamp(static_cast<int>((el - c.elevation_min) / bin), 0, el_bins - 1);
-    covered[static_cast<std::size_t>(a) * static_cast<std::size_t>(el_bins) + static_cast<std::size_t>(e)] = 1;
+    covered[static_cast<std::size_t>(a) * static_cast<std::size_t>(el_bins) + static_cast<std::size_t>(e)] =
+        1;
   }
-  return static_cast<double>(std::count(covered.begin(), covered.end(), 1)) / static_cast<double>(covered.size());
+  return static_cast<double>(std::count(covered.begin(), covered.end(), 1)) /
+         static_cast<double>(covered.size());
 }
 
 /// Simulated seconds per wall second of the whole simulator, one thread: the vehicle at 1 kHz,
@@ -82,7 +84,8 @@ double patternCoverage(const msgs::Mid360Pattern& pattern, double duration_s) {
 double realtimeFactor(const BenchSimOptions& o) {
   const std::filesystem::path file(o.scenario);
   const sim::Scenario scenario = sim::Scenario::load(file);
-  const sim::SimulatorConfig config = sim::SimulatorConfig::load(std::filesystem::path(o.lidar_config).parent_path());
+  const sim::SimulatorConfig config =
+      sim::SimulatorConfig::load(std::filesystem::path(o.lidar_config).parent_path());
   double best = 0.0;
   for (int r = 0; r < o.repeats; ++r) {
     sim::Simulator simulator(scenario, config, scenario.world.seed);
@@ -103,8 +106,8 @@ void runBenchSim(const BenchSimOptions& o) {
   const double build_ms = clock.elapsedMs();
   const world::Mid360SensorConfig lidar = world::Mid360SensorConfig::loadFile(o.lidar_config);
   const world::Mid360Sensor sensor(lidar, scene, scenario.seed);
-  spdlog::info("bench sim: {} ({} triangles, {} curve segments), {} s of LiDAR x {}", o.scenario, scene.triangleCount(),
-               scene.curveSegmentCount(), o.seconds, o.repeats);
+  spdlog::info("bench sim: {} ({} triangles, {} curve segments), {} s of LiDAR x {}", o.scenario,
+               scene.triangleCount(), scene.curveSegmentCount(), o.seconds, o.repeats);
 
   const RouteFlight flight(scenario.world.route, o.speed);
   const Pose body_from_lidar = sensor.bodyFromLidar();
@@ -133,7 +136,8 @@ void runBenchSim(const BenchSimOptions& o) {
   for (std::size_t k = 0; k < points; ++k) {
     const TimeNs t = pattern.firingTime(k);
     const Pose pose = sensor_pose_at(t);
-    rays[k] = {pose.position, pose.orientation * pattern.direction(t, pattern.firingLine(k)), sensor.castRange(), k};
+    rays[k] = {pose.position, pose.orientation * pattern.direction(t, pattern.firingLine(k)),
+               sensor.castRange(), k};
   }
   std::vector<world::ActorShape> actors;
   scene.actorShapesAt(0, actors);
@@ -164,7 +168,8 @@ void runBenchSim(const BenchSimOptions& o) {
   result["lidar_valid_share"] = points ? static_cast<double>(valid) / static_cast<double>(points) : 0.0;
   result["lidar_points_per_s"] = static_cast<double>(points) / (best_lidar_ms * 1e-3);
   // The peer of a simulated sensor is the real one: how many times faster than a Mid-360.
-  result["lidar_vs_real_sensor"] = static_cast<double>(points) / (best_lidar_ms * 1e-3) / kRealSensorPointsPerSecond;
+  result["lidar_vs_real_sensor"] =
+      static_cast<double>(points) / (best_lidar_ms * 1e-3) / kRealSensorPointsPerSecond;
   result["raycast_rays_per_s"] = static_cast<double>(rays.size()) / (best_batch_ms * 1e-3);
   result["raycast_single_ray_rays_per_s"] = static_cast<double>(rays.size()) / (best_single_ms * 1e-3);
   result["coverage_0_1s"] = patternCoverage(pattern, 0.1);
@@ -187,13 +192,17 @@ void addBenchSimCommand(CLI::App& bench_group) {
   CLI::App* cmd = bench_group.add_subcommand(
       "sim", "LiDAR simulation and ray-casting throughput on a dense-vegetation scene (JSON on stdout)");
   cmd->add_flag("--json", options->json, "one-line JSON (the default is indented JSON)");
-  cmd->add_option("--scenario", options->scenario, "scenario file whose world is scanned")->check(CLI::ExistingFile);
+  cmd->add_option("--scenario", options->scenario, "scenario file whose world is scanned")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--lidar-config", options->lidar_config,
                   "LiDAR configuration file (the simulator's other files are read beside it)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--seconds", options->seconds, "simulated LiDAR time per repetition, s")->check(CLI::Range(0.05, 60.0));
-  cmd->add_option("--speed", options->speed, "flight speed along the scenario's route, m/s")->check(CLI::Range(0.0, 10.0));
-  cmd->add_option("--repeats", options->repeats, "repetitions; the best is reported")->check(CLI::Range(1, 20));
+  cmd->add_option("--seconds", options->seconds, "simulated LiDAR time per repetition, s")
+      ->check(CLI::Range(0.05, 60.0));
+  cmd->add_option("--speed", options->speed, "flight speed along the scenario's route, m/s")
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--repeats", options->repeats, "repetitions; the best is reported")
+      ->check(CLI::Range(1, 20));
   cmd->callback([options] { runBenchSim(*options); });
 }
 

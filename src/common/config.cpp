@@ -1,14 +1,13 @@
 #include "slopenav/common/config.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
-
-#include <fmt/format.h>
-#include <fmt/ranges.h>
 
 namespace slopenav {
 
@@ -107,9 +106,7 @@ void ConfigNode::fail(std::string_view key, const std::string& what) const {
   throw ConfigError(fmt::format("{}: key '{}': {}", state_->source, keyPath(key), what));
 }
 
-bool ConfigNode::has(std::string_view key) const {
-  return static_cast<bool>(state_->node[std::string(key)]);
-}
+bool ConfigNode::has(std::string_view key) const { return static_cast<bool>(state_->node[std::string(key)]); }
 
 void ConfigNode::require(std::string_view key) const {
   if (!has(key)) fail(key, "missing (this key is required)");
@@ -265,7 +262,8 @@ void ConfigNode::read(std::string_view key, std::vector<Vec3>& points, const Ran
   std::vector<Vec3> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string item_key = fmt::format("{}[{}]", key, i);
-    if (!n[i].IsSequence() || n[i].size() != 3) fail(item_key, "expected a list of 3 numbers, got " + describeValue(n[i]));
+    if (!n[i].IsSequence() || n[i].size() != 3)
+      fail(item_key, "expected a list of 3 numbers, got " + describeValue(n[i]));
     Vec3 p;
     for (int axis = 0; axis < 3; ++axis) {
       p[axis] = asNumber(*this, item_key, n[i][axis]);

@@ -1,10 +1,10 @@
 #include "slopenav/common/point_cloud_ply.hpp"
 
+#include <fmt/format.h>
+
 #include <bit>
 #include <fstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace slopenav {
 
@@ -12,7 +12,8 @@ static_assert(std::endian::native == std::endian::little, "PLY is written as bin
 
 void writePointCloudPly(std::ostream& out, std::span<const Vec3f> points) {
   out << "ply\nformat binary_little_endian 1.0\ncomment slopenav point cloud, world frame (ENU), metres\n"
-      << "element vertex " << points.size() << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+      << "element vertex " << points.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
   for (const Vec3f& p : points) out.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(float));
 }
 

@@ -30,8 +30,8 @@ void awaitChange(const std::atomic<std::uint32_t>& value, std::uint32_t old) {
 
 TaskTeam::TaskTeam(int members) {
   if (members < 1 || members > kMaxMembers) {
-    throw std::invalid_argument("task team: members must be in [1, " + std::to_string(kMaxMembers) + "], got " +
-                                std::to_string(members));
+    throw std::invalid_argument("task team: members must be in [1, " + std::to_string(kMaxMembers) +
+                                "], got " + std::to_string(members));
   }
   errors_.resize(static_cast<std::size_t>(members));
   claimed_ = std::make_unique<std::atomic<std::uint64_t>[]>(static_cast<std::size_t>(members));
@@ -69,7 +69,8 @@ void TaskTeam::work(int member, std::uint64_t run) {
     } catch (...) {
       errors_[static_cast<std::size_t>(part)] = std::current_exception();
     }
-    if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == static_cast<std::uint32_t>(parts)) done_.notify_all();
+    if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == static_cast<std::uint32_t>(parts))
+      done_.notify_all();
   }
 }
 
@@ -112,7 +113,8 @@ void TaskTeam::run(const std::function<void(int)>& task) {
   }
   work(0, run);
   const auto parts = static_cast<std::uint32_t>(size());
-  for (std::uint32_t finished; (finished = done_.load(std::memory_order_acquire)) != parts;) awaitChange(done_, finished);
+  for (std::uint32_t finished; (finished = done_.load(std::memory_order_acquire)) != parts;)
+    awaitChange(done_, finished);
   for (const std::exception_ptr& e : errors_) {
     if (e) std::rethrow_exception(e);
   }

@@ -1,9 +1,9 @@
 #include "slopenav/common/tum.hpp"
 
+#include <fmt/format.h>
+
 #include <sstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace slopenav {
 
@@ -16,8 +16,8 @@ void TumWriter::write(TimeNs stamp, const Pose& pose) {
   const Quat& q = pose.orientation;
   // Nanosecond stamps printed exactly; 6 decimals keep micrometres.
   out_ << fmt::format("{}.{:09d} {:.6f} {:.6f} {:.6f} {:.9f} {:.9f} {:.9f} {:.9f}\n", stamp / kNsPerSecond,
-                      stamp % kNsPerSecond, pose.position.x(), pose.position.y(), pose.position.z(), q.x(), q.y(),
-                      q.z(), q.w());
+                      stamp % kNsPerSecond, pose.position.x(), pose.position.y(), pose.position.z(), q.x(),
+                      q.y(), q.z(), q.w());
   if (!out_) throw std::runtime_error(fmt::format("{}: write failed", file_.string()));
 }
 
@@ -36,8 +36,8 @@ std::vector<StampedPose> readTum(const std::filesystem::path& file) {
     std::istringstream fields(line);
     double t = 0, x = 0, y = 0, z = 0, qx = 0, qy = 0, qz = 0, qw = 0;
     if (!(fields >> t >> x >> y >> z >> qx >> qy >> qz >> qw)) {
-      throw std::runtime_error(fmt::format("{}:{}: expected 8 numbers (timestamp tx ty tz qx qy qz qw)",
-                                           file.string(), number));
+      throw std::runtime_error(
+          fmt::format("{}:{}: expected 8 numbers (timestamp tx ty tz qx qy qz qw)", file.string(), number));
     }
     out.push_back({fromSeconds(t), {Vec3(x, y, z), Quat(qw, qx, qy, qz).normalized()}});
   }

@@ -1,9 +1,10 @@
-#include "slopenav/common/pose.hpp"
 #include "slopenav/common/types.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "slopenav/common/pose.hpp"
 
 namespace slopenav {
 
@@ -64,8 +65,9 @@ Pose poseAt(const std::vector<StampedPose>& trajectory, TimeNs t) {
   if (trajectory.empty()) return {};
   if (t <= trajectory.front().stamp) return trajectory.front().pose;
   if (t >= trajectory.back().stamp) return trajectory.back().pose;
-  const auto after = std::upper_bound(trajectory.begin(), trajectory.end(), t,
-                                      [](TimeNs time, const StampedPose& sample) { return time < sample.stamp; });
+  const auto after =
+      std::upper_bound(trajectory.begin(), trajectory.end(), t,
+                       [](TimeNs time, const StampedPose& sample) { return time < sample.stamp; });
   const auto before = after - 1;
   const double s = static_cast<double>(t - before->stamp) / static_cast<double>(after->stamp - before->stamp);
   return interpolate(before->pose, after->pose, s);

@@ -18,7 +18,8 @@ BrakingProfile::AxisPlan BrakingProfile::planAxis(double v0, double a0, double a
   // sigma of the braking acceleration.
   const double v_after = v0 + a0 * std::abs(a0) / (2.0 * J);
   if (std::abs(v_after) <= kRestTolerance && std::abs(a0) <= kRestTolerance) return plan;
-  const double sigma = std::abs(v_after) > kRestTolerance ? (v_after > 0.0 ? -1.0 : 1.0) : (a0 > 0.0 ? -1.0 : 1.0);
+  const double sigma =
+      std::abs(v_after) > kRestTolerance ? (v_after > 0.0 ? -1.0 : 1.0) : (a0 > 0.0 ? -1.0 : 1.0);
   const double cap = sigma > 0.0 ? accel_up : accel_down;
   // Peak magnitude without a hold: v0 + sigma (2 alpha^2 - a0^2) / (2 J) = 0.
   double alpha = std::sqrt(std::max(0.0, (a0 * a0 - 2.0 * J * sigma * v0) / 2.0));

@@ -9,29 +9,46 @@ namespace slopenav::control {
 
 const char* toString(FallbackCause cause) {
   switch (cause) {
-    case FallbackCause::None: return "none";
-    case FallbackCause::CorridorFailure: return "corridor_failure";
-    case FallbackCause::QpInfeasible: return "qp_infeasible";
-    case FallbackCause::QpNotSolved: return "qp_not_solved";
-    case FallbackCause::StaleOdometry: return "stale_odometry";
-    case FallbackCause::StaleMap: return "stale_map";
-    case FallbackCause::StalePlan: return "stale_plan";
-    case FallbackCause::InvalidJoystick: return "invalid_joystick";
-    case FallbackCause::InvalidOdometry: return "invalid_odometry";
-    case FallbackCause::InvalidPath: return "invalid_path";
-    case FallbackCause::StaleJoystick: return "stale_joystick";
-    case FallbackCause::LioDegenerate: return "lio_degenerate";
-    case FallbackCause::LioNotReady: return "lio_not_ready";
+    case FallbackCause::None:
+      return "none";
+    case FallbackCause::CorridorFailure:
+      return "corridor_failure";
+    case FallbackCause::QpInfeasible:
+      return "qp_infeasible";
+    case FallbackCause::QpNotSolved:
+      return "qp_not_solved";
+    case FallbackCause::StaleOdometry:
+      return "stale_odometry";
+    case FallbackCause::StaleMap:
+      return "stale_map";
+    case FallbackCause::StalePlan:
+      return "stale_plan";
+    case FallbackCause::InvalidJoystick:
+      return "invalid_joystick";
+    case FallbackCause::InvalidOdometry:
+      return "invalid_odometry";
+    case FallbackCause::InvalidPath:
+      return "invalid_path";
+    case FallbackCause::StaleJoystick:
+      return "stale_joystick";
+    case FallbackCause::LioDegenerate:
+      return "lio_degenerate";
+    case FallbackCause::LioNotReady:
+      return "lio_not_ready";
   }
   return "unknown";
 }
 
 const char* toString(CommandMode mode) {
   switch (mode) {
-    case CommandMode::Tracking: return "tracking";
-    case CommandMode::BrakeInCorridor: return "brake_in_corridor";
-    case CommandMode::BrakeJerkLimited: return "brake_jerk_limited";
-    case CommandMode::LevelHover: return "level_hover";
+    case CommandMode::Tracking:
+      return "tracking";
+    case CommandMode::BrakeInCorridor:
+      return "brake_in_corridor";
+    case CommandMode::BrakeJerkLimited:
+      return "brake_jerk_limited";
+    case CommandMode::LevelHover:
+      return "level_hover";
   }
   return "unknown";
 }
@@ -63,7 +80,9 @@ bool validCorridor(const msgs::Corridor& corridor) {
   });
 }
 
-KinematicState stateOf(const msgs::Odometry& odom) { return {odom.position, odom.velocity, odom.acceleration}; }
+KinematicState stateOf(const msgs::Odometry& odom) {
+  return {odom.position, odom.velocity, odom.acceleration};
+}
 
 bool sameFaces(const std::vector<msgs::Halfspace>& a, const std::vector<msgs::Halfspace>& b) {
   if (a.size() != b.size()) return false;
@@ -80,7 +99,8 @@ MpcController::MpcController(const ControllerConfig& config)
   config_.mpc.solver.validate();
   const int N = config_.mpc.horizon_steps;
   problem_ = std::make_unique<MpcProblem>(config_.mpc, config_.mpc.corridor_face_capacity);
-  solver_ = std::make_unique<qp::AdmmSolver>(problem_->numVariables(), problem_->numConstraints(), config_.mpc.solver);
+  solver_ = std::make_unique<qp::AdmmSolver>(problem_->numVariables(), problem_->numConstraints(),
+                                             config_.mpc.solver);
   solver_->setMatrices(problem_->hessian(), problem_->constraintMatrix());
   relaxation_.resize(N, problem_->faceCapacity());
   brake_states_.resize(static_cast<std::size_t>(N + 1));
@@ -133,8 +153,9 @@ const Command& MpcController::track(const msgs::Odometry& odom, const msgs::Refe
   command_.sampling = sampleReferences(path.points, corridor, x0.position,
                                        path.reference_speed * config_.mpc.step, command_.references);
   if (!solveMpc(x0, corridor.faces, odom.stamp)) {
-    const FallbackCause cause =
-        command_.qp.status == qp::SolveStatus::PrimalInfeasible ? FallbackCause::QpInfeasible : FallbackCause::QpNotSolved;
+    const FallbackCause cause = command_.qp.status == qp::SolveStatus::PrimalInfeasible
+                                    ? FallbackCause::QpInfeasible
+                                    : FallbackCause::QpNotSolved;
     // Braking in the same corridor would meet the same constraints; only an older one can help.
     const bool other_corridor = has_last_valid_ && !sameFaces(last_valid_corridor_.faces, corridor.faces);
     return brakeFrom(odom, lastValidCorridor(), cause, now, other_corridor, true);
@@ -151,13 +172,14 @@ const Command& MpcController::track(const msgs::Odometry& odom, const msgs::Refe
   return command_;
 }
 
-const Command& MpcController::brake(const msgs::Odometry& odom, const msgs::Corridor* corridor, FallbackCause cause,
-                                    TimeNs now) {
+const Command& MpcController::brake(const msgs::Odometry& odom, const msgs::Corridor* corridor,
+                                    FallbackCause cause, TimeNs now) {
   return brakeFrom(odom, corridor, cause, now, true, false);
 }
 
 const Command& MpcController::brakeFrom(const msgs::Odometry& odom, const msgs::Corridor* corridor,
-                                        FallbackCause cause, TimeNs now, bool try_corridor, bool after_failed_solve) {
+                                        FallbackCause cause, TimeNs now, bool try_corridor,
+                                        bool after_failed_solve) {
   if (!validOdometry(odom)) return levelHover(&odom.orientation, FallbackCause::InvalidOdometry, now);
   // After a failed tracking solve of this tick the command already counts that solve.
   if (!after_failed_solve) beginCommand(now);
@@ -195,7 +217,8 @@ void MpcController::ensureCapacity(std::size_t faces) {
   // Rare: the corridor has more faces than rows were reserved for. Grow once, with head room.
   const int capacity = std::max(static_cast<int>(faces), problem_->faceCapacity() + 8);
   problem_ = std::make_unique<MpcProblem>(config_.mpc, capacity);
-  solver_ = std::make_unique<qp::AdmmSolver>(problem_->numVariables(), problem_->numConstraints(), config_.mpc.solver);
+  solver_ = std::make_unique<qp::AdmmSolver>(problem_->numVariables(), problem_->numConstraints(),
+                                             config_.mpc.solver);
   solver_->setMatrices(problem_->hessian(), problem_->constraintMatrix());
   relaxation_.resize(config_.mpc.horizon_steps, capacity);
   shifted_ = qp::Vector::Zero(problem_->numVariables());
@@ -225,7 +248,8 @@ bool MpcController::violatesAtStart(const KinematicState& x0) const {
   const MpcLimits& lim = config_.mpc.limits;
   for (int axis = 0; axis < 3; ++axis) {
     if (std::abs(x0.velocity[axis]) > lim.velocity[axis]) return true;
-    if (x0.acceleration[axis] > lim.accelerationMax(axis) || x0.acceleration[axis] < lim.accelerationMin(axis)) {
+    if (x0.acceleration[axis] > lim.accelerationMax(axis) ||
+        x0.acceleration[axis] < lim.accelerationMin(axis)) {
       return true;
     }
   }
@@ -271,10 +295,11 @@ void MpcController::computeRelaxation(const KinematicState& x0) {
     for (int axis = 0; axis < 3; ++axis) {
       const auto r = static_cast<std::size_t>(3 * (n - 1) + axis);
       const double over_v = std::abs(s.velocity[axis]) - lim.velocity[axis];
-      const double over_a =
-          std::max(s.acceleration[axis] - lim.accelerationMax(axis), lim.accelerationMin(axis) - s.acceleration[axis]);
+      const double over_a = std::max(s.acceleration[axis] - lim.accelerationMax(axis),
+                                     lim.accelerationMin(axis) - s.acceleration[axis]);
       relaxation_.velocity[r] = over_v > 0.0 ? over_v + kBoxRecoveryMargin * lim.velocity[axis] : 0.0;
-      relaxation_.acceleration[r] = over_a > 0.0 ? over_a + kBoxRecoveryMargin * lim.accelerationMax(axis) : 0.0;
+      relaxation_.acceleration[r] =
+          over_a > 0.0 ? over_a + kBoxRecoveryMargin * lim.accelerationMax(axis) : 0.0;
     }
   }
   // Corridor rows: admit the brake's overshoot up to its peak, then shrink the allowance linearly
@@ -294,7 +319,8 @@ void MpcController::computeRelaxation(const KinematicState& x0) {
     }
     if (peak <= 0.0) continue;
     for (int n = 1; n <= N; ++n) {
-      const double over = std::max(0.0, face.signedDistance(brake_states_[static_cast<std::size_t>(n)].position));
+      const double over =
+          std::max(0.0, face.signedDistance(brake_states_[static_cast<std::size_t>(n)].position));
       const double allowance =
           n <= peak_step ? over : peak * std::max(0.0, 1.0 - static_cast<double>(n - peak_step) / recovery);
       relaxation_.corridor[static_cast<std::size_t>((n - 1) * F + i)] =
@@ -303,7 +329,8 @@ void MpcController::computeRelaxation(const KinematicState& x0) {
   }
 }
 
-bool MpcController::solveMpc(const KinematicState& x0, const std::vector<msgs::Halfspace>& faces, TimeNs state_stamp) {
+bool MpcController::solveMpc(const KinematicState& x0, const std::vector<msgs::Halfspace>& faces,
+                             TimeNs state_stamp) {
   ensureCapacity(faces.size());
   if (!sameFaces(problem_->faces(), faces)) {
     problem_->setCorridor(faces);
@@ -346,8 +373,8 @@ bool MpcController::solveMpc(const KinematicState& x0, const std::vector<msgs::H
   return solved;
 }
 
-void MpcController::commandFromSolution(const KinematicState& x0, const msgs::Odometry& odom, double yaw_reference,
-                                        TimeNs now) {
+void MpcController::commandFromSolution(const KinematicState& x0, const msgs::Odometry& odom,
+                                        double yaw_reference, TimeNs now) {
   const int N = config_.mpc.horizon_steps;
   const double dt = config_.mpc.step;
   const qp::Vector& jerks = solver_->solution();
@@ -359,18 +386,21 @@ void MpcController::commandFromSolution(const KinematicState& x0, const msgs::Od
   // prediction.
   const double horizon = N * dt;
   const double age = std::clamp(toSeconds(now - odom.stamp), 0.0, horizon);
-  const auto step_at = [&](double t) { return static_cast<std::size_t>(std::min(static_cast<int>(t / dt), N - 1)); };
+  const auto step_at = [&](double t) {
+    return static_cast<std::size_t>(std::min(static_cast<int>(t / dt), N - 1));
+  };
   const auto plan_at = [&](double t) {
     const std::size_t k = step_at(t);
     return advance(command_.predicted[k], command_.jerks[k], t - static_cast<double>(k) * dt);
   };
   const double ahead = std::min(age + config_.mpc.command_lookahead, horizon);
-  sendFlatOutputs(plan_at(age), command_.jerks[step_at(age)], plan_at(ahead).acceleration.z(), yaw_reference, odom,
-                  now);
+  sendFlatOutputs(plan_at(age), command_.jerks[step_at(age)], plan_at(ahead).acceleration.z(), yaw_reference,
+                  odom, now);
 }
 
-void MpcController::sendFlatOutputs(const KinematicState& present, const Vec3& jerk, double vertical_acceleration_ahead,
-                                    double yaw_reference, const msgs::Odometry& odom, TimeNs now) {
+void MpcController::sendFlatOutputs(const KinematicState& present, const Vec3& jerk,
+                                    double vertical_acceleration_ahead, double yaw_reference,
+                                    const msgs::Odometry& odom, TimeNs now) {
   // What is sent follows how the vehicle realises it. Its horizontal acceleration is its attitude,
   // which integrates the body rates, so the rates come from the jerk and the acceleration planned
   // for the present: a look-ahead would skip the plan's first step and turn the thrust in a frame
@@ -380,8 +410,8 @@ void MpcController::sendFlatOutputs(const KinematicState& present, const Vec3& j
   command_.acceleration_setpoint =
       Vec3(present.acceleration.x(), present.acceleration.y(), vertical_acceleration_ahead);
   command_.jerk_setpoint = jerk;
-  command_.flatness = bodyRatesFromFlatOutputs(command_.acceleration_setpoint, jerk, yaw_reference, odom.orientation,
-                                               config_.flatness, now);
+  command_.flatness = bodyRatesFromFlatOutputs(command_.acceleration_setpoint, jerk, yaw_reference,
+                                               odom.orientation, config_.flatness, now);
   command_.output = command_.flatness.command;
 }
 
@@ -411,8 +441,8 @@ const Command& MpcController::jerkLimitedBrake(const KinematicState& x0, const m
   const double age = std::clamp(toSeconds(now - odom.stamp), 0.0, N * dt);
   const KinematicState present = brake_law_.advance(x0, &hold_point_, age);
   const KinematicState ahead = brake_law_.advance(present, &hold_point_, config_.mpc.command_lookahead);
-  sendFlatOutputs(present, brake_law_.jerk(present, &hold_point_), ahead.acceleration.z(), yawOf(odom.orientation),
-                  odom, now);
+  sendFlatOutputs(present, brake_law_.jerk(present, &hold_point_), ahead.acceleration.z(),
+                  yawOf(odom.orientation), odom, now);
   return command_;
 }
 

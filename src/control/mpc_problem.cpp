@@ -59,13 +59,13 @@ void MpcProblem::buildHessian() {
   }
   const MpcWeights& w = config_.weights;
   for (int axis = 0; axis < 3; ++axis) {
-    const Eigen::MatrixXd H = w.position[axis] * Tp.transpose() * Tp +
-                              w.jerk[axis] * Eigen::MatrixXd::Identity(N, N) +
-                              w.jerk_change[axis] * D.transpose() * D +
-                              w.terminal_velocity[axis] * tv * tv.transpose() +
-                              w.terminal_acceleration[axis] * ta * ta.transpose();
+    const Eigen::MatrixXd H =
+        w.position[axis] * Tp.transpose() * Tp + w.jerk[axis] * Eigen::MatrixXd::Identity(N, N) +
+        w.jerk_change[axis] * D.transpose() * D + w.terminal_velocity[axis] * tv * tv.transpose() +
+        w.terminal_acceleration[axis] * ta * ta.transpose();
     for (int i = 0; i < N; ++i) {
-      for (int j = 0; j < N; ++j) P_(3 * i + axis, 3 * j + axis) = H(i, j) + H(j, i);  // 2 H, exactly symmetric
+      for (int j = 0; j < N; ++j)
+        P_(3 * i + axis, 3 * j + axis) = H(i, j) + H(j, i);  // 2 H, exactly symmetric
     }
   }
 }
@@ -181,7 +181,8 @@ double MpcProblem::costConstant(const KinematicState& x0, const std::vector<Vec3
   return constant;
 }
 
-void MpcProblem::predict(const KinematicState& x0, const qp::Vector& jerks, std::vector<KinematicState>& out) const {
+void MpcProblem::predict(const KinematicState& x0, const qp::Vector& jerks,
+                         std::vector<KinematicState>& out) const {
   out[0] = x0;
   for (int k = 0; k < n_steps_; ++k) {
     out[static_cast<std::size_t>(k + 1)] =

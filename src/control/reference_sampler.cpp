@@ -8,9 +8,12 @@ namespace slopenav::control {
 
 const char* toString(ReferenceSampling::Stop stop) {
   switch (stop) {
-    case ReferenceSampling::Stop::HorizonFilled: return "horizon_filled";
-    case ReferenceSampling::Stop::PathEnd: return "path_end";
-    case ReferenceSampling::Stop::CorridorBorder: return "corridor_border";
+    case ReferenceSampling::Stop::HorizonFilled:
+      return "horizon_filled";
+    case ReferenceSampling::Stop::PathEnd:
+      return "path_end";
+    case ReferenceSampling::Stop::CorridorBorder:
+      return "corridor_border";
   }
   return "unknown";
 }

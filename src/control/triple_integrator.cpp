@@ -36,7 +36,7 @@ CondensedModel::CondensedModel(int horizon_steps, double step)
   Eigen::Matrix3d power = Eigen::Matrix3d::Identity();
   for (int n = 1; n <= horizon_steps; ++n) {
     const Eigen::Vector3d response = power * Bd;  // Ad^(n-1) Bd: effect of u_0 at step n
-    power = Ad * power;                          // Ad^n
+    power = Ad * power;                           // Ad^n
     free_p_.row(n - 1) = power.row(0);
     free_v_.row(n - 1) = power.row(1);
     free_a_.row(n - 1) = power.row(2);

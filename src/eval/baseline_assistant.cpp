@@ -23,9 +23,12 @@ Across acrossOf(const Vec3& direction) {
 
 const char* toString(BaselineMode mode) {
   switch (mode) {
-    case BaselineMode::Brake: return "brake";
-    case BaselineMode::NormalBypass: return "normal_bypass";
-    case BaselineMode::NiftyBypass: return "nifty_bypass";
+    case BaselineMode::Brake:
+      return "brake";
+    case BaselineMode::NormalBypass:
+      return "normal_bypass";
+    case BaselineMode::NiftyBypass:
+      return "nifty_bypass";
   }
   return "brake";
 }
@@ -46,7 +49,7 @@ BaselineParams BaselineParams::forMode(BaselineMode mode) {
       p.brake_margin_m = 1.5;
       break;
     case BaselineMode::NormalBypass:
-      p.clearance_m = 1.0;   // "highly conservative in dense vegetation"
+      p.clearance_m = 1.0;  // "highly conservative in dense vegetation"
       p.brake_margin_m = 1.2;
       break;
     case BaselineMode::NiftyBypass:
@@ -62,7 +65,8 @@ BaselineAssistant::BaselineAssistant(const BaselineParams& params, const vehicle
 
 std::string BaselineAssistant::name() const { return std::string("baseline_") + toString(params_.mode); }
 
-double BaselineAssistant::seenDepth(const sim::Simulator& sim, Vec3 origin, const Vec3& direction, double limit) const {
+double BaselineAssistant::seenDepth(const sim::Simulator& sim, Vec3 origin, const Vec3& direction,
+                                    double limit) const {
   // Walk the ray through what the cameras cannot see; foliage they see as a surface.
   double travelled = 0.0;
   while (travelled < limit) {
@@ -123,7 +127,9 @@ void BaselineAssistant::decide(const sim::Simulator& sim) {
     const double dev = degToRad(deviation_deg);
     for (int k = 0; k < 8; ++k) {
       const double around = k * kPi / 4.0;
-      const Vec3 d = (std::cos(dev) * wanted + std::sin(dev) * (std::cos(around) * side + std::sin(around) * up)).normalized();
+      const Vec3 d =
+          (std::cos(dev) * wanted + std::sin(dev) * (std::cos(around) * side + std::sin(around) * up))
+              .normalized();
       if (freeDistance(sim, d) > needed) {
         const Vec3 v_yaw = yawRotation(yaw).conjugate() * (d * speed);
         passed_on_.forward = std::clamp(v_yaw.x() / full.x(), -1.0, 1.0);

@@ -1,5 +1,8 @@
 #include "slopenav/eval/campaign.hpp"
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -8,9 +11,6 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
-
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "slopenav/common/rng.hpp"
 #include "slopenav/common/stats.hpp"
@@ -24,7 +24,8 @@ std::vector<CampaignFlight> campaignFlights(const CampaignSettings& settings) {
     for (const auto& s : settings.scenarios) all.push_back({s, k});
   }
   for (std::size_t i = 0; i < all.size(); ++i) {
-    if (static_cast<int>(i % static_cast<std::size_t>(settings.shard_count)) == settings.shard_index) mine.push_back(all[i]);
+    if (static_cast<int>(i % static_cast<std::size_t>(settings.shard_count)) == settings.shard_index)
+      mine.push_back(all[i]);
   }
   return mine;
 }
@@ -32,7 +33,8 @@ std::vector<CampaignFlight> campaignFlights(const CampaignSettings& settings) {
 std::optional<std::pair<int, int>> parseShard(const std::string& label) {
   int i = 0, n = 0;
   char rest = 0;
-  if (std::sscanf(label.c_str(), "%d/%d%c", &i, &n, &rest) != 2 || n < 1 || i < 0 || i >= n) return std::nullopt;
+  if (std::sscanf(label.c_str(), "%d/%d%c", &i, &n, &rest) != 2 || n < 1 || i < 0 || i >= n)
+    return std::nullopt;
   return std::pair(i, n);
 }
 
@@ -63,13 +65,14 @@ nlohmann::json runCampaign(const CampaignSettings& settings) {
     for (std::size_t i = next++; i < flights.size(); i = next++) {
       const CampaignFlight& f = flights[i];
       std::uint64_t flight_seed = 0;
-      const sim::Scenario scenario =
-          randomized(sim::Scenario::load(sim::resolveScenario(f.scenario, settings.config_dir)), f.variant, flight_seed);
+      const sim::Scenario scenario = randomized(
+          sim::Scenario::load(sim::resolveScenario(f.scenario, settings.config_dir)), f.variant, flight_seed);
       FlightOptions options;
       options.seed = flight_seed;
       options.duration = fromSeconds(settings.duration_s);
-      const std::filesystem::path out =
-          settings.out_dir.empty() ? std::filesystem::path() : settings.out_dir / fmt::format("{}-{}", f.scenario, f.variant);
+      const std::filesystem::path out = settings.out_dir.empty()
+                                            ? std::filesystem::path()
+                                            : settings.out_dir / fmt::format("{}-{}", f.scenario, f.variant);
       const FlightResult r = flyScenario(scenario, sim_config, nav_config, options, {});
       nlohmann::json row = {{"scenario", f.scenario}, {"variant", f.variant}, {"summary", r.summary}};
       if (!out.empty()) {
@@ -77,9 +80,9 @@ nlohmann::json runCampaign(const CampaignSettings& settings) {
         std::ofstream(out / "summary.json") << r.summary.dump(2) << "\n";
       }
       const std::lock_guard lock(log_mutex);
-      spdlog::info("campaign: {}/{} {} #{}: {} collisions, {:.0f} m, min clearance {}", i + 1, flights.size(), f.scenario,
-                   f.variant, r.summary["collisions"]["count"].get<int>(), r.summary["trajectory_length_m"].get<double>(),
-                   r.summary["min_clearance_m"].dump());
+      spdlog::info("campaign: {}/{} {} #{}: {} collisions, {:.0f} m, min clearance {}", i + 1, flights.size(),
+                   f.scenario, f.variant, r.summary["collisions"]["count"].get<int>(),
+                   r.summary["trajectory_length_m"].get<double>(), r.summary["min_clearance_m"].dump());
       rows[i] = std::move(row);
     }
   };
@@ -111,7 +114,8 @@ nlohmann::json summarizeCampaign(nlohmann::json header, const std::vector<nlohma
       collision_kinds[kind] = collision_kinds.value(kind, 0) + 1;
     }
     if (!s.at("min_clearance_m").is_null()) clearances.push_back(s.at("min_clearance_m").get<double>());
-    for (const auto& [cause, n] : s.at("fallbacks").items()) fallbacks[cause] = fallbacks.value(cause, 0) + n.get<int>();
+    for (const auto& [cause, n] : s.at("fallbacks").items())
+      fallbacks[cause] = fallbacks.value(cause, 0) + n.get<int>();
   }
   const double km = metres / 1000.0;
   nlohmann::json clearance = {{"flights", clearances.size()}};
@@ -142,12 +146,15 @@ nlohmann::json mergeCampaignShards(const std::vector<nlohmann::json>& shards) {
     return id;
   };
   auto isShard = [&](const nlohmann::json& shard) {
-    if (!shard.is_object() || !shard.contains("shard") || !shard["shard"].is_string() || !shard.contains("flight_results")) {
+    if (!shard.is_object() || !shard.contains("shard") || !shard["shard"].is_string() ||
+        !shard.contains("flight_results")) {
       return false;
     }
-    return std::all_of(kIdentity.begin(), kIdentity.end(), [&](const char* key) { return shard.contains(key); });
+    return std::all_of(kIdentity.begin(), kIdentity.end(),
+                       [&](const char* key) { return shard.contains(key); });
   };
-  if (!isShard(shards.front())) throw std::invalid_argument("campaign merge: result 1 is not the JSON of a campaign shard");
+  if (!isShard(shards.front()))
+    throw std::invalid_argument("campaign merge: result 1 is not the JSON of a campaign shard");
   const nlohmann::json id = identity(shards.front());
   int count = 0;
   std::vector<int> seen;
@@ -155,27 +162,30 @@ nlohmann::json mergeCampaignShards(const std::vector<nlohmann::json>& shards) {
   for (std::size_t k = 0; k < shards.size(); ++k) {
     const nlohmann::json& shard = shards[k];
     if (!isShard(shard)) {
-      throw std::invalid_argument(fmt::format("campaign merge: result {} is not the JSON of a campaign shard", k + 1));
+      throw std::invalid_argument(
+          fmt::format("campaign merge: result {} is not the JSON of a campaign shard", k + 1));
     }
     if (identity(shard) != id) {
-      throw std::invalid_argument(fmt::format("campaign merge: result {} is from another campaign ({} vs {})", k + 1,
-                                              identity(shard).dump(), id.dump()));
+      throw std::invalid_argument(fmt::format("campaign merge: result {} is from another campaign ({} vs {})",
+                                              k + 1, identity(shard).dump(), id.dump()));
     }
     const std::string label = shard["shard"].get<std::string>();
     const auto parsed = parseShard(label);
     if (!parsed || (count != 0 && parsed->second != count)) {
-      throw std::invalid_argument(fmt::format("campaign merge: result {} has shard '{}', not one of the others' i/{}",
-                                              k + 1, label, count));
+      throw std::invalid_argument(fmt::format(
+          "campaign merge: result {} has shard '{}', not one of the others' i/{}", k + 1, label, count));
     }
     const auto [i, n] = *parsed;
     count = n;
     if (seen.empty()) seen.assign(static_cast<std::size_t>(n), 0);
-    if (seen[static_cast<std::size_t>(i)]++) throw std::invalid_argument(fmt::format("campaign merge: shard {} given twice", label));
+    if (seen[static_cast<std::size_t>(i)]++)
+      throw std::invalid_argument(fmt::format("campaign merge: shard {} given twice", label));
     for (const auto& row : shard["flight_results"]) rows.push_back(row);
   }
   std::string missing;
   for (int i = 0; i < count; ++i) {
-    if (!seen[static_cast<std::size_t>(i)]) missing += fmt::format("{}{}/{}", missing.empty() ? "" : ", ", i, count);
+    if (!seen[static_cast<std::size_t>(i)])
+      missing += fmt::format("{}{}/{}", missing.empty() ? "" : ", ", i, count);
   }
   if (!missing.empty()) throw std::invalid_argument("campaign merge: missing shards " + missing);
   // In the order of the unsharded campaign: variant by variant, scenarios in their given order.
@@ -184,7 +194,8 @@ nlohmann::json mergeCampaignShards(const std::vector<nlohmann::json>& shards) {
     const auto it = std::find(scenarios.begin(), scenarios.end(), row.at("scenario"));
     return std::pair(row.at("variant").get<int>(), std::distance(scenarios.begin(), it));
   };
-  std::stable_sort(rows.begin(), rows.end(), [&](const auto& a, const auto& b) { return order(a) < order(b); });
+  std::stable_sort(rows.begin(), rows.end(),
+                   [&](const auto& a, const auto& b) { return order(a) < order(b); });
   nlohmann::json header = id;
   header["shard"] = "0/1";
   header["merged_shards"] = count;

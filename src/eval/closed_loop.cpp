@@ -17,7 +17,8 @@ bool directionClear(const sim::Simulator& sim, const Vec3& direction) {
   if (speed < 1e-6) return false;
   const double r = sim.config().vehicle.vehicle.quadrotor.size();
   std::vector<Sphere> along;
-  for (double s = 0.25; s <= 2.0 + 1e-9; s += 0.25) along.push_back({sim.truthState().position + direction * (s / speed), r});
+  for (double s = 0.25; s <= 2.0 + 1e-9; s += 0.25)
+    along.push_back({sim.truthState().position + direction * (s / speed), r});
   return sim.scene().bodyClearance(along, sim.now(), 1.0).clearance > 0.0;
 }
 
@@ -95,7 +96,9 @@ FlightRecord flyClosedLoop(sim::Simulator& sim, Assistant& assistant, const RunS
       s.d_min = proximity.centre_distance;
       s.clearance = proximity.body_clearance;
       const planning::LocalGoal goal = sticks.map(joystick, state.position, yawOf(state.orientation));
-      s.stick_velocity = goal.valid() ? (yawRotation(yawOf(state.orientation)) * goal.velocity_yaw_frame).eval() : Vec3::Zero().eval();
+      s.stick_velocity = goal.valid()
+                             ? (yawRotation(yawOf(state.orientation)) * goal.velocity_yaw_frame).eval()
+                             : Vec3::Zero().eval();
       s.commanded_direction_clear = directionClear(sim, s.stick_velocity);
       s.battery_percent = 100.0 * sim.battery().stateOfCharge();
       s.led = sim.led();

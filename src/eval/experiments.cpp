@@ -1,9 +1,9 @@
 #include "slopenav/eval/experiments.hpp"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "slopenav/eval/flight.hpp"
 
@@ -17,7 +17,9 @@ struct Context {
   nav::NavConfig nav_config;
 
   explicit Context(const ExperimentSettings& s)
-      : settings(s), sim_config(sim::SimulatorConfig::load(s.config_dir)), nav_config(nav::NavConfig::load(s.config_dir)) {}
+      : settings(s),
+        sim_config(sim::SimulatorConfig::load(s.config_dir)),
+        nav_config(nav::NavConfig::load(s.config_dir)) {}
 
   sim::Scenario scenario(const std::string& name) const {
     return sim::Scenario::load(sim::resolveScenario(name, settings.config_dir));
@@ -44,8 +46,12 @@ struct Context {
   }
 };
 
-double number(const nlohmann::json& j, const char* key) { return j[key].is_null() ? std::nan("") : j[key].get<double>(); }
-std::string fixed(double v, int digits = 2) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "n/a"; }
+double number(const nlohmann::json& j, const char* key) {
+  return j[key].is_null() ? std::nan("") : j[key].get<double>();
+}
+std::string fixed(double v, int digits = 2) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "n/a";
+}
 std::string minSec(double seconds) {
   const int s = static_cast<int>(std::lround(seconds));
   return fmt::format("{}:{:02d}", s / 60, s % 60);
@@ -73,8 +79,9 @@ ExperimentResult narrow(const Context& c) {
       "| collisions | 0 | {} |\n"
       "| route progress | - | {:.0f} % |\n"
       "| time in fallbacks (s) | - | {} |\n\n",
-      20.0, 10.0, m["drone_size_m"].get<double>(), fixed(number(m, "trajectory_length_m"), 1), fixed(number(m, "d_min_m")),
-      fixed(number(m, "min_clearance_m")), collisions(m), 100.0 * number(m, "route_progress"), fixed(fallbackSeconds(m), 1));
+      20.0, 10.0, m["drone_size_m"].get<double>(), fixed(number(m, "trajectory_length_m"), 1),
+      fixed(number(m, "d_min_m")), fixed(number(m, "min_clearance_m")), collisions(m),
+      100.0 * number(m, "route_progress"), fixed(fallbackSeconds(m), 1));
   return out;
 }
 
@@ -86,7 +93,8 @@ ExperimentResult dynamic(const Context& c) {
   double retreat = 0.0;
   const auto& series = r.record.series;
   if (!series.empty()) {
-    for (const auto& sample : series) retreat = std::max(retreat, (sample.position - series.front().position).norm());
+    for (const auto& sample : series)
+      retreat = std::max(retreat, (sample.position - series.front().position).norm());
   }
   ExperimentResult out{"dynamic", "", m};
   out.data["retreat_m"] = retreat;
@@ -99,8 +107,8 @@ ExperimentResult dynamic(const Context& c) {
       "| min body clearance (m) | - | {} |\n"
       "| collisions | 0 | {} |\n"
       "| largest retreat from the hover point (m) | moves away | {} |\n\n",
-      m["drone_size_m"].get<double>(), fixed(number(m, "d_min_m")), fixed(number(m, "min_clearance_m")), collisions(m),
-      fixed(retreat));
+      m["drone_size_m"].get<double>(), fixed(number(m, "d_min_m")), fixed(number(m, "min_clearance_m")),
+      collisions(m), fixed(retreat));
   return out;
 }
 
@@ -119,23 +127,26 @@ ExperimentResult field(const Context& c) {
                       {"field-nd11", "6 (part 1)", "11SW-C/ND11", 1.91, 186.18, 8 * 60 + 25}};
   ExperimentResult out{"field", "", nlohmann::json::array()};
   std::string table =
-      "| test | barrier | max speed paper / ours (m/s) | trajectory paper / ours (m) | flight time paper / ours | "
+      "| test | barrier | max speed paper / ours (m/s) | trajectory paper / ours (m) | flight time paper / "
+      "ours | "
       "collisions | d_min (m) | route progress |\n|---|---|---|---|---|---|---|---|\n";
   for (const Row& row : rows) {
     const sim::Scenario s = c.scenario(row.scenario);
     const FlightResult r = c.ours(s, row.scenario);
     const auto& m = r.summary;
     out.data.push_back(m);
-    table += fmt::format("| {} | {} | {:.2f} / {} | {:.2f} / {} | {} / {} | {} | {} | {:.0f} % |\n", row.test, row.barrier,
-                         row.max_speed, fixed(number(m, "max_speed_mps")), row.length,
+    table += fmt::format("| {} | {} | {:.2f} / {} | {:.2f} / {} | {} / {} | {} | {} | {:.0f} % |\n", row.test,
+                         row.barrier, row.max_speed, fixed(number(m, "max_speed_mps")), row.length,
                          fixed(number(m, "trajectory_length_m")), minSec(row.time_s),
                          minSec(number(m, "flight_time_s")), collisions(m), fixed(number(m, "d_min_m")),
                          100.0 * number(m, "route_progress"));
   }
   out.markdown =
       "## The six field slopes (paper Table \"flight_field\")\n\n"
-      "Each slope is modelled on its row (route length, speed); the pilot flies its route and holds for photos. "
-      "The paper's flight times include the pilot's inspection pauses, which our scripts only partly reproduce. "
+      "Each slope is modelled on its row (route length, speed); the pilot flies its route and holds for "
+      "photos. "
+      "The paper's flight times include the pilot's inspection pauses, which our scripts only partly "
+      "reproduce. "
       "Reports: `field-*/report.html`.\n\n" +
       table + "\n";
   return out;
@@ -171,30 +182,40 @@ ExperimentResult commercial(const Context& c) {
   };
   std::string table =
       "| assistant | nets | wire rope | branches, vines, foliage | person | other | hovering while the pilot "
-      "pushes (s) | of which against a clear corridor (s) | route progress |\n|---|---|---|---|---|---|---|---|---|\n";
+      "pushes (s) | of which against a clear corridor (s) | route progress "
+      "|\n|---|---|---|---|---|---|---|---|---|\n";
   ExperimentResult out{"commercial", "", nlohmann::json::array()};
   for (const auto& e : entries) {
     const int nets = byKind(e.bench, {"net"}) + byKind(e.dynamic, {"net"});
     const int rope = byKind(e.bench, {"wire_rope"}) + byKind(e.dynamic, {"wire_rope"});
-    const int veg = byKind(e.bench, {"branch", "vine", "foliage", "trunk"}) + byKind(e.dynamic, {"branch", "vine", "foliage", "trunk"});
+    const int veg = byKind(e.bench, {"branch", "vine", "foliage", "trunk"}) +
+                    byKind(e.dynamic, {"branch", "vine", "foliage", "trunk"});
     const int person_hits = byKind(e.dynamic, {"person"}) + byKind(e.bench, {"person"});
     const int other = collisions(e.bench) + collisions(e.dynamic) - nets - rope - veg - person_hits;
-    table += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {:.0f} % |\n", e.name, nets, rope, veg, person_hits,
-                         other, fixed(number(e.bench, "time_hovering_against_stick_s"), 1),
+    table += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {:.0f} % |\n", e.name, nets, rope, veg,
+                         person_hits, other, fixed(number(e.bench, "time_hovering_against_stick_s"), 1),
                          fixed(number(e.bench, "time_stuck_against_clear_corridor_s"), 1),
                          100.0 * number(e.bench, "route_progress"));
     out.data.push_back({{"assistant", e.name}, {"mavic_bench", e.bench}, {"dynamic", e.dynamic}});
   }
   out.markdown =
       "## Against a camera drone's obstacle avoidance (paper Sec. \"Benchmark with DJI Mavic 3\")\n\n"
-      "The same pilot scripts in `mavic-bench` (fine nets, a wire rope, thin branches, dense canopy; the pilot pushes "
-      "into a thin branch, into the net and toward the rope) and in `dynamic` (a person walks toward the drone). The camera drone is "
-      "emulated: depth rays against the scene with 15 m range and 0.1 deg pixels, fine nets and structures thinner "
-      "than 3 cm (or than a pixel at their distance) unseen, foliage seen as a surface, and the paper's three "
-      "behaviours (Brake stops when anything seen lies in the tube around the body's path, of its size plus 1 m "
-      "sideways and 0.5 m up and down, sampled by depth rays 0.15 m apart; Normal Bypass steers around keeping the "
-      "same clearance, Nifty Bypass 0.35 m; none retreats from an approaching obstacle). Collisions are counted "
-      "over both scenes; hovering time (speed below 0.15 m/s while the stick asks for 0.3 m/s or more; against a "
+      "The same pilot scripts in `mavic-bench` (fine nets, a wire rope, thin branches, dense canopy; the "
+      "pilot pushes "
+      "into a thin branch, into the net and toward the rope) and in `dynamic` (a person walks toward the "
+      "drone). The camera drone is "
+      "emulated: depth rays against the scene with 15 m range and 0.1 deg pixels, fine nets and structures "
+      "thinner "
+      "than 3 cm (or than a pixel at their distance) unseen, foliage seen as a surface, and the paper's "
+      "three "
+      "behaviours (Brake stops when anything seen lies in the tube around the body's path, of its size plus "
+      "1 m "
+      "sideways and 0.5 m up and down, sampled by depth rays 0.15 m apart; Normal Bypass steers around "
+      "keeping the "
+      "same clearance, Nifty Bypass 0.35 m; none retreats from an approaching obstacle). Collisions are "
+      "counted "
+      "over both scenes; hovering time (speed below 0.15 m/s while the stick asks for 0.3 m/s or more; "
+      "against a "
       "clear corridor: where the body fits 2 m along the stick) and progress are in `mavic-bench`.\n\n" +
       table + "\n";
   return out;
@@ -216,7 +237,8 @@ ExperimentResult ablations(const Context& c) {
        }},
   };
   std::string table =
-      "| map | scenario | collisions | min body clearance (m) | route progress | time in fallbacks (s) | corridor "
+      "| map | scenario | collisions | min body clearance (m) | route progress | time in fallbacks (s) | "
+      "corridor "
       "ms (median) | frontend ms (p99) |\n|---|---|---|---|---|---|---|---|\n";
   ExperimentResult out{"ablations", "", nlohmann::json::array()};
   for (const char* scenario_name : {"field-nd3", "mavic-bench"}) {
@@ -229,22 +251,26 @@ ExperimentResult ablations(const Context& c) {
       const FlightResult r = c.ours(s, fmt::format("ablations/{}-{}", scenario_name, v), config, options);
       const auto& m = r.summary;
       out.data.push_back({{"variant", variants[v].name}, {"scenario", scenario_name}, {"summary", m}});
-      table += fmt::format("| {} | {} | {} | {} | {:.0f} % | {} | {} | {} |\n", variants[v].name, scenario_name,
-                           collisions(m), fixed(number(m, "min_clearance_m")), 100.0 * number(m, "route_progress"),
-                           fixed(fallbackSeconds(m), 1), fixed(m["compute_ms"]["frontend"]["median"].get<double>(), 3),
+      table += fmt::format("| {} | {} | {} | {} | {:.0f} % | {} | {} | {} |\n", variants[v].name,
+                           scenario_name, collisions(m), fixed(number(m, "min_clearance_m")),
+                           100.0 * number(m, "route_progress"), fixed(fallbackSeconds(m), 1),
+                           fixed(m["compute_ms"]["frontend"]["median"].get<double>(), 3),
                            fixed(m["compute_ms"]["frontend"]["p99"].get<double>(), 3));
     }
   }
   out.markdown =
       "## Ablations of the three mapping enhancements\n\n"
-      "Each enhancement switched off in turn, same scenes, seeds and pilots (the first 90 s of each flight).\n\n" +
+      "Each enhancement switched off in turn, same scenes, seeds and pilots (the first 90 s of each "
+      "flight).\n\n" +
       table + "\n";
   return out;
 }
 
 }  // namespace
 
-std::vector<std::string> experimentNames() { return {"narrow", "dynamic", "field", "commercial", "ablations"}; }
+std::vector<std::string> experimentNames() {
+  return {"narrow", "dynamic", "field", "commercial", "ablations"};
+}
 
 ExperimentResult runExperiment(const std::string& name, const ExperimentSettings& settings) {
   const Context context(settings);
@@ -256,10 +282,12 @@ ExperimentResult runExperiment(const std::string& name, const ExperimentSettings
   throw std::invalid_argument(fmt::format("no experiment '{}'", name));
 }
 
-std::vector<ExperimentResult> runExperiments(const std::vector<std::string>& names, const ExperimentSettings& settings,
+std::vector<ExperimentResult> runExperiments(const std::vector<std::string>& names,
+                                             const ExperimentSettings& settings,
                                              const std::filesystem::path& markdown_file) {
   std::vector<ExperimentResult> results;
-  for (const auto& name : names.empty() ? experimentNames() : names) results.push_back(runExperiment(name, settings));
+  for (const auto& name : names.empty() ? experimentNames() : names)
+    results.push_back(runExperiment(name, settings));
   std::filesystem::create_directories(settings.out_dir);
   nlohmann::json all = nlohmann::json::object();
   for (const auto& r : results) all[r.name] = r.data;
@@ -268,8 +296,10 @@ std::vector<ExperimentResult> runExperiments(const std::vector<std::string>& nam
     if (markdown_file.has_parent_path()) std::filesystem::create_directories(markdown_file.parent_path());
     std::ofstream md(markdown_file);
     md << "# The paper's experiments, reproduced\n\n"
-          "Generated by `slopenav experiments` (simulated flights of the built-in scenarios, our whole stack in the "
-          "loop: LIO, mapping, planning, control). Every flight's `summary.json` and `report.html` are in the output "
+          "Generated by `slopenav experiments` (simulated flights of the built-in scenarios, our whole stack "
+          "in the "
+          "loop: LIO, mapping, planning, control). Every flight's `summary.json` and `report.html` are in "
+          "the output "
           "folder.\n\n";
     for (const auto& r : results) md << r.markdown;
   }

@@ -12,9 +12,9 @@ namespace slopenav::eval {
 namespace {
 
 // Flies `assistant` through the scenario and writes what every flight writes.
-FlightResult fly(sim::Simulator& sim, Assistant& assistant, const FlightOptions& options, SummaryContext context,
-                 const planning::JoystickMappingParams& stick_mapping, const std::filesystem::path& out,
-                 const ProgressCallback& progress) {
+FlightResult fly(sim::Simulator& sim, Assistant& assistant, const FlightOptions& options,
+                 SummaryContext context, const planning::JoystickMappingParams& stick_mapping,
+                 const std::filesystem::path& out, const ProgressCallback& progress) {
   RunSettings run;
   run.duration = options.duration;
   run.stick_mapping = stick_mapping;
@@ -36,9 +36,9 @@ FlightResult fly(sim::Simulator& sim, Assistant& assistant, const FlightOptions&
 
 }  // namespace
 
-FlightResult flyScenario(const sim::Scenario& scenario, const sim::SimulatorConfig& sim_config, nav::NavConfig nav_config,
-                         const FlightOptions& options, const std::filesystem::path& out,
-                         const ProgressCallback& progress) {
+FlightResult flyScenario(const sim::Scenario& scenario, const sim::SimulatorConfig& sim_config,
+                         nav::NavConfig nav_config, const FlightOptions& options,
+                         const std::filesystem::path& out, const ProgressCallback& progress) {
   const double d0 = options.avoidance_distance.value_or(scenario.avoidance_distance_m);
   nav_config.setInflationRadii(d0, scenario.unknown_inflation_m);
   nav_config.settings.ground_truth_odometry = options.ground_truth_odometry;
@@ -66,8 +66,8 @@ FlightResult flyScenario(const sim::Scenario& scenario, const sim::SimulatorConf
 }
 
 FlightResult flyBaseline(const sim::Scenario& scenario, const sim::SimulatorConfig& sim_config,
-                         const BaselineParams& baseline, const FlightOptions& options, const std::filesystem::path& out,
-                         const ProgressCallback& progress) {
+                         const BaselineParams& baseline, const FlightOptions& options,
+                         const std::filesystem::path& out, const ProgressCallback& progress) {
   sim::Simulator sim(scenario, sim_config, options.seed);
   BaselineAssistant assistant(baseline, sim_config.vehicle.vehicle.manual_flight);
   SummaryContext context;
@@ -76,7 +76,8 @@ FlightResult flyBaseline(const sim::Scenario& scenario, const sim::SimulatorConf
   // The stick-following metric reads the sticks as the baseline's own manual mode does.
   planning::JoystickMappingParams sticks;
   const auto& flight = sim_config.vehicle.vehicle.manual_flight;
-  sticks.full_stick_speed = Vec3(flight.full_stick_speed_mps, flight.full_stick_speed_mps, flight.full_stick_climb_mps);
+  sticks.full_stick_speed =
+      Vec3(flight.full_stick_speed_mps, flight.full_stick_speed_mps, flight.full_stick_climb_mps);
   sticks.deadband = flight.deadband;
   return fly(sim, assistant, options, context, sticks, out, progress);
 }

@@ -1,8 +1,7 @@
 #include "slopenav/eval/metrics.hpp"
 
-#include <algorithm>
-
 #include <Eigen/SVD>
+#include <algorithm>
 
 #include "slopenav/common/stats.hpp"
 #include "slopenav/world/object_kind.hpp"
@@ -30,11 +29,13 @@ Pose alignTrajectories(const std::vector<StampedPose>& truth, const std::vector<
   d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
   Mat3 r = svd.matrixV() * d * svd.matrixU().transpose();
   // A trajectory that hardly moves does not fix a rotation: keep the orientations' relation.
-  if (h.norm() < 1e-9) r = (truth[begin].pose.orientation * estimate[begin].pose.orientation.conjugate()).toRotationMatrix();
+  if (h.norm() < 1e-9)
+    r = (truth[begin].pose.orientation * estimate[begin].pose.orientation.conjugate()).toRotationMatrix();
   return {mean_t - r * mean_e, Quat(r).normalized()};
 }
 
-TrajectoryError trajectoryError(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& estimate) {
+TrajectoryError trajectoryError(const std::vector<StampedPose>& truth,
+                                const std::vector<StampedPose>& estimate) {
   TrajectoryError e;
   e.pairs = std::min(truth.size(), estimate.size());
   if (e.pairs < 2) return e;
@@ -48,7 +49,8 @@ TrajectoryError trajectoryError(const std::vector<StampedPose>& truth, const std
   const std::size_t head = std::max<std::size_t>(2, e.pairs / 10);
   const Pose start = alignTrajectories(truth, estimate, 0, head);
   if (length > 1.0) {
-    e.drift_percent = 100.0 * (start.apply(estimate.back().pose.position) - truth.back().pose.position).norm() / length;
+    e.drift_percent =
+        100.0 * (start.apply(estimate.back().pose.position) - truth.back().pose.position).norm() / length;
   }
   return e;
 }
@@ -88,7 +90,9 @@ nlohmann::json timingJson(const std::vector<double>& samples) {
 }
 
 // JSON has no infinity: a distance nobody came close to is null.
-nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json finiteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 }  // namespace
 
@@ -122,14 +126,16 @@ nlohmann::json summaryOf(const FlightRecord& record, const SummaryContext& conte
        {{"samples", following.samples},
         {"median_speed_ratio", finiteOrNull(following.median_speed_ratio)},
         {"velocity_rms_error_mps", finiteOrNull(following.velocity_rms_error_mps)}}},
-      {"time_stuck_against_clear_corridor_s",
-       timeHoveringAgainstStick(record.series, context.series_period_s, HoverAgainstStick::ClearCorridorOnly)},
+      {"time_stuck_against_clear_corridor_s", timeHoveringAgainstStick(record.series, context.series_period_s,
+                                                                       HoverAgainstStick::ClearCorridorOnly)},
       {"time_hovering_against_stick_s",
        timeHoveringAgainstStick(record.series, context.series_period_s, HoverAgainstStick::Any)},
-      {"manual_mode_s", static_cast<double>(std::count_if(record.series.begin(), record.series.end(),
-                                                          [](const SeriesSample& s) { return s.pilot_manual; })) *
-                            context.series_period_s},
-      {"route_progress", record.waypoints_total ? static_cast<double>(record.waypoints_reached) / record.waypoints_total : 1.0},
+      {"manual_mode_s",
+       static_cast<double>(std::count_if(record.series.begin(), record.series.end(),
+                                         [](const SeriesSample& s) { return s.pilot_manual; })) *
+           context.series_period_s},
+      {"route_progress",
+       record.waypoints_total ? static_cast<double>(record.waypoints_reached) / record.waypoints_total : 1.0},
   };
   nlohmann::json fallbacks = nlohmann::json::object(), fallback_time = nlohmann::json::object();
   if (context.stack) {
@@ -142,8 +148,10 @@ nlohmann::json summaryOf(const FlightRecord& record, const SummaryContext& conte
     }
     j["planning_failures"] = f.planning_failures;
     const auto& t = context.stack->timings();
-    j["compute_ms"] = {{"lio_imu", timingJson(t.lio_imu_ms)}, {"lio_scan", timingJson(t.lio_scan_ms)},
-                       {"map", timingJson(t.map_ms)},         {"frontend", timingJson(t.frontend_ms)},
+    j["compute_ms"] = {{"lio_imu", timingJson(t.lio_imu_ms)},
+                       {"lio_scan", timingJson(t.lio_scan_ms)},
+                       {"map", timingJson(t.map_ms)},
+                       {"frontend", timingJson(t.frontend_ms)},
                        {"mpc", timingJson(t.mpc_ms)}};
   }
   j["fallbacks"] = fallbacks;

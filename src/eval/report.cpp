@@ -1,10 +1,10 @@
 #include "slopenav/eval/report.hpp"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <stdexcept>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "slopenav/common/rng.hpp"
 #include "slopenav/world/object_kind.hpp"
@@ -45,7 +45,8 @@ nlohmann::json worldPoints(const world::World& world, const world::Aabb& area) {
   auto inArea = [&area](const Vec3& p) { return area.contains(p); };
   for (const auto& mesh : world.meshes) {
     for (const auto& t : mesh.triangles) {
-      const Vec3 a = mesh.vertices[t[0]].cast<double>(), b = mesh.vertices[t[1]].cast<double>(), c = mesh.vertices[t[2]].cast<double>();
+      const Vec3 a = mesh.vertices[t[0]].cast<double>(), b = mesh.vertices[t[1]].cast<double>(),
+                 c = mesh.vertices[t[2]].cast<double>();
       if (inArea(a)) total += 0.5 * (b - a).cross(c - a).norm();
     }
   }
@@ -70,7 +71,8 @@ nlohmann::json worldPoints(const world::World& world, const world::Aabb& area) {
   };
   for (const auto& mesh : world.meshes) {
     for (const auto& t : mesh.triangles) {
-      const Vec3 a = mesh.vertices[t[0]].cast<double>(), b = mesh.vertices[t[1]].cast<double>(), c = mesh.vertices[t[2]].cast<double>();
+      const Vec3 a = mesh.vertices[t[0]].cast<double>(), b = mesh.vertices[t[1]].cast<double>(),
+                 c = mesh.vertices[t[2]].cast<double>();
       if (!inArea(a)) continue;
       emit(0.5 * (b - a).cross(c - a).norm(), mesh.kind, [&] {
         double u = rng.uniform(), v = rng.uniform();
@@ -92,14 +94,19 @@ nlohmann::json worldPoints(const world::World& world, const world::Aabb& area) {
 const char* ledName(const vehicle::LedState& led) {
   if (led.flashing) return "flashing_red";
   switch (led.color) {
-    case vehicle::LedColor::Green: return "green";
-    case vehicle::LedColor::Red: return "red";
-    case vehicle::LedColor::Off: return "off";
+    case vehicle::LedColor::Green:
+      return "green";
+    case vehicle::LedColor::Red:
+      return "red";
+    case vehicle::LedColor::Off:
+      return "off";
   }
   return "off";
 }
 
-nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json finiteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 }  // namespace
 
@@ -112,8 +119,9 @@ nlohmann::json reportData(const ReportInputs& in) {
   flown.min.z() = -1e9;  // everything below and above the flight shows in the top view
   flown.max.z() = 1e9;
 
-  nlohmann::json t = nlohmann::json::array(), d_min = nlohmann::json::array(), clearance = nlohmann::json::array(),
-                 speed = nlohmann::json::array(), stick = nlohmann::json::array(), flown_forward = nlohmann::json::array(),
+  nlohmann::json t = nlohmann::json::array(), d_min = nlohmann::json::array(),
+                 clearance = nlohmann::json::array(), speed = nlohmann::json::array(),
+                 stick = nlohmann::json::array(), flown_forward = nlohmann::json::array(),
                  battery = nlohmann::json::array(), led = nlohmann::json::array();
   Columns trajectory;
   for (const auto& s : r.series) {
@@ -141,8 +149,14 @@ nlohmann::json reportData(const ReportInputs& in) {
   }
   return {{"summary", in.summary},
           {"series",
-           {{"t", t}, {"d_min", d_min}, {"clearance", clearance}, {"speed", speed}, {"stick_forward_mps", stick},
-            {"flown_forward_mps", flown_forward}, {"battery_percent", battery}, {"led", led}}},
+           {{"t", t},
+            {"d_min", d_min},
+            {"clearance", clearance},
+            {"speed", speed},
+            {"stick_forward_mps", stick},
+            {"flown_forward_mps", flown_forward},
+            {"battery_percent", battery},
+            {"led", led}}},
           {"trajectory", {{"x", trajectory.x}, {"y", trajectory.y}, {"z", trajectory.z}}},
           {"world_points", worldPoints(in.world, flown)},
           {"map_points", {{"x", map.x}, {"y", map.y}, {"z", map.z}}},
@@ -156,7 +170,8 @@ void writeReport(const std::filesystem::path& file, const ReportInputs& inputs) 
   if (at == std::string::npos) throw std::runtime_error("the report template has no data marker");
   // "</" could end the script element early; JSON allows the escaped form.
   std::string data = reportData(inputs).dump();
-  for (std::size_t pos = 0; (pos = data.find("</", pos)) != std::string::npos; pos += 3) data.replace(pos, 2, "<\\/");
+  for (std::size_t pos = 0; (pos = data.find("</", pos)) != std::string::npos; pos += 3)
+    data.replace(pos, 2, "<\\/");
   page.replace(at, marker.size(), data);
   std::ofstream out(file);
   if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", file.string()));

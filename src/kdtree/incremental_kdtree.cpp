@@ -88,7 +88,8 @@ bool lexicographicallyLess(const Vec3f& a, const Vec3f& b) {
 // of its subtree; for the large ones (tens of thousands) a stable two-pass radix sort on 11-bit
 // digits, through `buffer`, is several times cheaper than a comparison sort. Pools of more than
 // 2^22 nodes, and short ranges, use std::sort.
-void sortSlots(std::int32_t* slots, std::size_t count, std::size_t pool_size, std::vector<std::int32_t>& buffer) {
+void sortSlots(std::int32_t* slots, std::size_t count, std::size_t pool_size,
+               std::vector<std::int32_t>& buffer) {
   constexpr int kDigitBits = 11;
   constexpr std::size_t kDigits = std::size_t{1} << kDigitBits;
   constexpr std::size_t kRadixMinCount = 512;
@@ -101,10 +102,12 @@ void sortSlots(std::int32_t* slots, std::size_t count, std::size_t pool_size, st
   std::int32_t* to = buffer.data();
   for (int shift = 0; shift < 2 * kDigitBits; shift += kDigitBits) {
     std::array<std::uint32_t, kDigits> start{};
-    for (std::size_t i = 0; i < count; ++i) ++start[(static_cast<std::uint32_t>(from[i]) >> shift) & (kDigits - 1)];
+    for (std::size_t i = 0; i < count; ++i)
+      ++start[(static_cast<std::uint32_t>(from[i]) >> shift) & (kDigits - 1)];
     std::uint32_t sum = 0;
     for (std::uint32_t& s : start) sum += std::exchange(s, sum);
-    for (std::size_t i = 0; i < count; ++i) to[start[(static_cast<std::uint32_t>(from[i]) >> shift) & (kDigits - 1)]++] = from[i];
+    for (std::size_t i = 0; i < count; ++i)
+      to[start[(static_cast<std::uint32_t>(from[i]) >> shift) & (kDigits - 1)]++] = from[i];
     std::swap(from, to);
   }
   // Two passes: the sorted slots are back in `slots`.
@@ -275,7 +278,8 @@ IncrementalKdTree::Outcome IncrementalKdTree::replaceByRebuild(NodeIndex n) {
   const std::uint8_t old_axis = nodes_[n].axis;
   if (scratch_points_.size() < kept) scratch_points_.resize(kept);
   if (scratch_slots_.size() < old_size) scratch_slots_.resize(old_size);
-  Gathering gathering{scratch_points_.data(), scratch_slots_.data(),
+  Gathering gathering{scratch_points_.data(),
+                      scratch_slots_.data(),
                       {Vec3f::Constant(kInfinity), Vec3f::Constant(-kInfinity)}};
   gather(n, false, gathering);
   ++rebuild_count_;
@@ -379,9 +383,15 @@ void selectMedianOn(BuildPoint* first, std::uint32_t count) {
 template <typename BuildPoint>
 void selectMedian(BuildPoint* first, std::uint32_t count, int axis) {
   switch (axis) {
-    case 0: selectMedianOn<0>(first, count); break;
-    case 1: selectMedianOn<1>(first, count); break;
-    default: selectMedianOn<2>(first, count); break;
+    case 0:
+      selectMedianOn<0>(first, count);
+      break;
+    case 1:
+      selectMedianOn<1>(first, count);
+      break;
+    default:
+      selectMedianOn<2>(first, count);
+      break;
   }
 }
 
@@ -511,7 +521,8 @@ void IncrementalKdTree::insertOne(const Vec3f& p) {
     }
     if (violating == kNone) {
       const std::uint32_t child_size = (child == kNoNode ? 0 : counts_[child].size) + 1;
-      if (violatesCriteria(counts, go_left ? child_size : counts.size - 1 - child_size)) violating = path_.size();
+      if (violatesCriteria(counts, go_left ? child_size : counts.size - 1 - child_size))
+        violating = path_.size();
     }
     path_.push_back(n);
     if (child == kNoNode) {
@@ -629,7 +640,7 @@ std::uint32_t IncrementalKdTree::planRebuilds(NodeIndex n, NodeIndex parent, con
     planned_rebuilds_.push_back({n, parent});
     return counts.valid;
   }
-  const Node& node = nodes_[n];  // nothing is modified while planning: stays valid
+  const Node& node = nodes_[n];               // nothing is modified while planning: stays valid
   if (node.tree_deleted) return counts.size;  // too small to rebuild; its descendants are stale
   const std::size_t first_below = planned_rebuilds_.size();
   const std::uint32_t left = planRebuilds(node.left, n, leftCell(cell, node), region);

@@ -67,7 +67,8 @@ struct MeasurementFrame {
 
 // The first Dim entries of d z / d dx (Dim = 6: the IMU pose only; 12: the extrinsic too).
 template <int Dim>
-Eigen::Matrix<double, Dim, 1> planeJacobian(const MeasurementFrame& f, const Vec3& p_lidar, const Vec3& normal) {
+Eigen::Matrix<double, Dim, 1> planeJacobian(const MeasurementFrame& f, const Vec3& p_lidar,
+                                            const Vec3& normal) {
   const Vec3 n_imu = f.attitude.transpose() * normal;
   const Vec3 p_imu = f.lidar_rotation * p_lidar + f.lidar_position;
   Eigen::Matrix<double, Dim, 1> h;

@@ -12,7 +12,7 @@ namespace {
 // "plane" pulls the estimate sideways along an unobserved direction (measured over flat ground
 // with one box in view: the first update put 6.4 m/s into the hover's velocity with the 1 mm
 // test this replaces, 1.1 m/s with this one; that view stays degenerate and is reported so).
-constexpr double kMinSpreadRatio = 0.1;             // second over first standard deviation
+constexpr double kMinSpreadRatio = 0.1;              // second over first standard deviation
 constexpr double kMinInPlaneVariance = 0.01 * 0.01;  // m^2: at least 1 cm across
 }  // namespace
 

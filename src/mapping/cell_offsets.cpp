@@ -28,7 +28,8 @@ CellOffsets CellOffsets::block27(const RingWindow& window) {
   return CellOffsets(std::move(offsets), window);
 }
 
-CellOffsets::CellOffsets(std::vector<Vec3i> offsets, const RingWindow& window) : offsets_(std::move(offsets)) {
+CellOffsets::CellOffsets(std::vector<Vec3i> offsets, const RingWindow& window)
+    : offsets_(std::move(offsets)) {
   for (const Vec3i& d : offsets_) {
     reach_ = std::max(reach_, d.cwiseAbs().maxCoeff());
     lower_ = lower_.cwiseMin(d);
@@ -38,7 +39,8 @@ CellOffsets::CellOffsets(std::vector<Vec3i> offsets, const RingWindow& window) :
   auto linearOf = [&window](const Vec3i& d) {
     return d.x() * window.stride(0) + d.y() * window.stride(1) + d.z() * window.stride(2);
   };
-  std::sort(offsets_.begin(), offsets_.end(), [&](const Vec3i& a, const Vec3i& b) { return linearOf(a) < linearOf(b); });
+  std::sort(offsets_.begin(), offsets_.end(),
+            [&](const Vec3i& a, const Vec3i& b) { return linearOf(a) < linearOf(b); });
   linear_.reserve(offsets_.size());
   for (const Vec3i& d : offsets_) linear_.push_back(linearOf(d));
   // Chunks, per phase of the centre along the row axis: per row (the offsets that differ only

@@ -26,19 +26,23 @@ void InflationCounters::resetAll() {
 void InflationCounters::scatter(const RingWindow& window, HugePageVector<std::uint16_t>& counters,
                                 const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta,
                                 const SlotOwner& owner) {
-  if (window.size()[RingWindow::kRowAxis] % 8 == 0 && window.holdsNeighbourhood(idx, offsets.lower(), offsets.upper())) {
+  if (window.size()[RingWindow::kRowAxis] % 8 == 0 &&
+      window.holdsNeighbourhood(idx, offsets.lower(), offsets.upper())) {
     // Fast path (most cells): the whole neighbourhood is in the window and does not wrap, so
     // each row of it is one or two aligned blocks of eight counters, one vector add each.
     // (Copies in and out of locals let the compiler use one SIMD add: the counters and the
     // masks have the same type and might otherwise alias.)
     // In a parallel stage, only the owner's rows (most neighbourhoods lie in one stripe).
     const std::uint32_t centre_layer = owner.layerOf(slot);
-    const SlotOwner::Share share = owner.shareOfLayers(centre_layer, offsets.lower().y(), offsets.upper().y());
+    const SlotOwner::Share share =
+        owner.shareOfLayers(centre_layer, offsets.lower().y(), offsets.upper().y());
     if (share == SlotOwner::Share::None) return;
     const std::uint32_t phase = slot & 7;
     std::uint16_t* base = counters.data() + kPadding + slot - phase;
     for (const CellOffsets::RowChunk& chunk : offsets.chunks(phase)) {
-      if (share == SlotOwner::Share::Some && !owner.ownsLayer(centre_layer + static_cast<std::uint32_t>(chunk.y))) continue;
+      if (share == SlotOwner::Share::Some &&
+          !owner.ownsLayer(centre_layer + static_cast<std::uint32_t>(chunk.y)))
+        continue;
       std::uint16_t* p = base + chunk.linear;
       std::array<std::uint16_t, 8> row, mask;
       std::memcpy(row.data(), p, sizeof(row));
@@ -65,7 +69,8 @@ void InflationCounters::addInWindow(const RingWindow& window, HugePageVector<std
   });
 }
 
-void InflationCounters::prefetch(std::uint32_t slot, Occupancy from, Occupancy to, const SlotOwner& owner) const {
+void InflationCounters::prefetch(std::uint32_t slot, Occupancy from, Occupancy to,
+                                 const SlotOwner& owner) const {
   // Only the rows this member writes: a hint for another member's row would pull its cache line
   // away from the core that writes it.
   const std::uint32_t layer = owner.layerOf(slot);
@@ -79,7 +84,8 @@ void InflationCounters::prefetch(std::uint32_t slot, Occupancy from, Occupancy t
     }
   };
   if (from == Occupancy::Occupied || to == Occupancy::Occupied) hint(n_occ_, occupied_offsets_);
-  if (unknown_inflation_ && (from == Occupancy::Unknown || to == Occupancy::Unknown)) hint(n_unk_, unknown_offsets_);
+  if (unknown_inflation_ && (from == Occupancy::Unknown || to == Occupancy::Unknown))
+    hint(n_unk_, unknown_offsets_);
 }
 
 void InflationCounters::apply(const RingWindow& window, const Vec3i& idx, std::uint32_t slot, Occupancy from,
@@ -96,8 +102,8 @@ void InflationCounters::resetEntering(std::uint32_t slot) {
   if (unknown_inflation_) n_unk_[kPadding + slot] = static_cast<std::uint16_t>(unknown_offsets_.size());
 }
 
-void InflationCounters::addToEnteringSlab(const RingWindow& window, const Vec3i& idx, Occupancy state, int axis,
-                                          int slab_coordinate, const SlotOwner& owner) {
+void InflationCounters::addToEnteringSlab(const RingWindow& window, const Vec3i& idx, Occupancy state,
+                                          int axis, int slab_coordinate, const SlotOwner& owner) {
   if (state == Occupancy::Unknown) return;
   const int component = slab_coordinate - idx[axis];
   auto addOver = [&](HugePageVector<std::uint16_t>& counters, const CellOffsets& offsets, int delta) {

@@ -1,10 +1,10 @@
 #include "slopenav/mapping/log_odds.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace slopenav::mapping {
 

@@ -1,9 +1,9 @@
 #include "slopenav/mapping/map_config.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "slopenav/mapping/ring_window.hpp"
 
@@ -80,7 +80,8 @@ MapConfig MapConfig::fromYaml(const ConfigNode& node) {
 
 std::optional<ConfigViolation> MapConfig::check() const {
   const ProbabilityConfig& p = probability;
-  if (!(resolution > 0.0) || !std::isfinite(resolution)) return ConfigViolation{"resolution", "must be positive"};
+  if (!(resolution > 0.0) || !std::isfinite(resolution))
+    return ConfigViolation{"resolution", "must be positive"};
   if (!(p.p_free < 0.5 && p.p_occ > 0.5)) {
     return ConfigViolation{"probability.p_free", "needs p_free < 0.5 < p_occ, so that the prior is Unknown"};
   }
@@ -90,11 +91,13 @@ std::optional<ConfigViolation> MapConfig::check() const {
   if (!(p.p_max >= p.p_occ)) {
     return ConfigViolation{"probability.p_max", "needs p_max >= p_occ, or no cell could ever be Occupied"};
   }
-  if (!(rays.range_min < rays.range_max)) return ConfigViolation{"rays.range_min", "needs range_min < range_max"};
+  if (!(rays.range_min < rays.range_max))
+    return ConfigViolation{"rays.range_min", "needs range_min < range_max"};
   if (!(rays.sanity_distance >= rays.range_max)) {
     return ConfigViolation{"rays.sanity_distance", "needs sanity_distance >= range_max"};
   }
-  for (const auto& [key, r] : {std::pair{"inflation.r_occ", inflation.r_occ}, std::pair{"inflation.r_unk", inflation.r_unk}}) {
+  for (const auto& [key, r] :
+       {std::pair{"inflation.r_occ", inflation.r_occ}, std::pair{"inflation.r_unk", inflation.r_unk}}) {
     if (!(r >= 0.0) || r / resolution > kMaxInflationRadiusCells) {
       return ConfigViolation{key, fmt::format("must be in [0, {:g}] m at this resolution (16-bit counters)",
                                               kMaxInflationRadiusCells * resolution)};
@@ -119,9 +122,9 @@ std::optional<ConfigViolation> MapConfig::check() const {
   }
   const double smallest_side = size.minCoeff() * resolution;
   if (!(window.slide_threshold >= 0.0) || window.slide_threshold > smallest_side / 4.0) {
-    return ConfigViolation{"window.slide_threshold",
-                           fmt::format("must be in [0, {:g}] m (a quarter of the smallest window side)",
-                                       smallest_side / 4.0)};
+    return ConfigViolation{
+        "window.slide_threshold",
+        fmt::format("must be in [0, {:g}] m (a quarter of the smallest window side)", smallest_side / 4.0)};
   }
   return std::nullopt;
 }

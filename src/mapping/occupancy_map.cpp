@@ -22,7 +22,9 @@ const MapConfig& validated(const MapConfig& config) {
   return config;
 }
 
-bool withinSaneRange(const Vec3& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() <= OccupancyMap::kMaxCoordinate; }
+bool withinSaneRange(const Vec3& p) {
+  return p.allFinite() && p.cwiseAbs().maxCoeff() <= OccupancyMap::kMaxCoordinate;
+}
 
 FrameRejection checkTrajectory(const std::vector<StampedPose>& trajectory) {
   if (trajectory.empty()) return FrameRejection::EmptyTrajectory;
@@ -48,10 +50,10 @@ std::pair<std::size_t, std::size_t> shareOf(std::size_t n, int k, int members) {
 // Adds the counts of a part of the frame's work (not its stamp, rejection or times).
 void addCounts(FrameStats& total, const FrameStats& part) {
   static constexpr std::size_t FrameStats::*kCounts[] = {
-      &FrameStats::points_used,       &FrameStats::points_beyond_range, &FrameStats::points_outside_window,
-      &FrameStats::skipped_non_finite, &FrameStats::skipped_absurd,     &FrameStats::skipped_too_close,
-      &FrameStats::infinite_points,    &FrameStats::blind_points,       &FrameStats::invalid_bad_line,
-      &FrameStats::cells_traversed,    &FrameStats::bricks_passed_over, &FrameStats::cells_updated,
+      &FrameStats::points_used,        &FrameStats::points_beyond_range, &FrameStats::points_outside_window,
+      &FrameStats::skipped_non_finite, &FrameStats::skipped_absurd,      &FrameStats::skipped_too_close,
+      &FrameStats::infinite_points,    &FrameStats::blind_points,        &FrameStats::invalid_bad_line,
+      &FrameStats::cells_traversed,    &FrameStats::bricks_passed_over,  &FrameStats::cells_updated,
       &FrameStats::cells_hit};
   for (const auto count : kCounts) total.*count += part.*count;
 }
@@ -62,7 +64,8 @@ void addCounts(FrameStats& total, const FrameStats& part) {
 // located (the segment grazes an edge) the stretch is extended, which only adds cells the segment
 // crosses anyway.
 template <typename PassOver, typename WalkRun>
-std::uint64_t walkBrickRuns(const Vec3& a, const Vec3& b, double brick_size, PassOver&& pass_over, WalkRun&& walk_run) {
+std::uint64_t walkBrickRuns(const Vec3& a, const Vec3& b, double brick_size, PassOver&& pass_over,
+                            WalkRun&& walk_run) {
   const Vec3 d = b - a;
   // Where the segment enters and leaves a brick (slab method with the inverse direction; an axis
   // the segment does not move along never bounds it).
@@ -116,11 +119,16 @@ std::uint64_t walkBrickRuns(const Vec3& a, const Vec3& b, double brick_size, Pas
 
 std::string_view toString(FrameRejection rejection) {
   switch (rejection) {
-    case FrameRejection::None: return "none";
-    case FrameRejection::EmptyTrajectory: return "empty sensor trajectory";
-    case FrameRejection::InvalidPose: return "invalid sensor pose";
-    case FrameRejection::AbsurdTrajectory: return "sensor position out of any sane range";
-    case FrameRejection::UnsortedTrajectory: return "sensor trajectory not sorted by time";
+    case FrameRejection::None:
+      return "none";
+    case FrameRejection::EmptyTrajectory:
+      return "empty sensor trajectory";
+    case FrameRejection::InvalidPose:
+      return "invalid sensor pose";
+    case FrameRejection::AbsurdTrajectory:
+      return "sensor position out of any sane range";
+    case FrameRejection::UnsortedTrajectory:
+      return "sensor trajectory not sorted by time";
   }
   return "unknown";
 }
@@ -132,14 +140,16 @@ OccupancyMap::OccupancyMap(const MapConfig& config)
       inflation_(config_, window_),
       frontiers_(config_.frontiers.enabled),
       frontier_offsets_(CellOffsets::block27(window_)),
-      slide_threshold_cells_(static_cast<int>(std::floor(config_.window.slide_threshold / config_.resolution + 1e-9))),
+      slide_threshold_cells_(
+          static_cast<int>(std::floor(config_.window.slide_threshold / config_.resolution + 1e-9))),
       cells_(window_.cellCount()),
       saturated_cells_(window_.brickCount(), 0),
       settled_cells_(window_.brickCount(), 0),
       occupied_cells_(window_.brickCount(), 0),
       team_(std::make_unique<TaskTeam>(config_.threads)),
       lanes_(static_cast<std::size_t>(config_.threads)) {
-  for (int axis = 0; axis < 3; ++axis) known_in_layer_[axis].assign(static_cast<std::size_t>(window_.size()[axis]), 0);
+  for (int axis = 0; axis < 3; ++axis)
+    known_in_layer_[axis].assign(static_cast<std::size_t>(window_.size()[axis]), 0);
   for (int k = 0; k < config_.threads; ++k) {
     Lane& lane = lanes_[static_cast<std::size_t>(k)];
     lane.owner = SlotOwner(window_, config_.threads, k);
@@ -262,7 +272,8 @@ void OccupancyMap::collectRayCells(const Ray& ray, Lane& lane) const {
     if (window.contains(cellIndexOf(a, resolution)) && window.contains(cellIndexOf(b, resolution))) {
       traverseSegment(a, b, resolution, collect);
     } else {
-      traverseSegment(a, b, resolution, [&](const Vec3i& idx) { return !window.contains(idx) || collect(idx); });
+      traverseSegment(a, b, resolution,
+                      [&](const Vec3i& idx) { return !window.contains(idx) || collect(idx); });
     }
     collected += static_cast<std::uint64_t>(out - run_begin);
     // The owner changes only where the run crosses into another stripe: a few times per run.
@@ -279,9 +290,9 @@ void OccupancyMap::collectRayCells(const Ray& ray, Lane& lane) const {
   // updated in this frame, as close to the sensor, where the rays of a frame converge) cannot
   // change under a miss, so it is passed over; each run of other bricks is walked cell by cell
   // (an extended run only adds cells that a miss leaves unchanged or that the ray crosses anyway).
-  const std::uint64_t passed_over = walkBrickRuns(ray.origin, ray.end, resolution * RingWindow::kBrickSide,
-                                                  [&](const Vec3i& brick) { return brickSettled(window.brickSlotOf(brick)); },
-                                                  collectCells);
+  const std::uint64_t passed_over = walkBrickRuns(
+      ray.origin, ray.end, resolution * RingWindow::kBrickSide,
+      [&](const Vec3i& brick) { return brickSettled(window.brickSlotOf(brick)); }, collectCells);
   lane.counts.bricks_passed_over += passed_over;
   lane.counts.cells_traversed += collected;
 }
@@ -296,7 +307,8 @@ void OccupancyMap::castFreeRays() {
     for (const Ray& ray : lane.rays) collectRayCells(ray, lane);
   });
   team_->run([&](int k) {
-    for (const Lane& from : lanes_) applyMisses(from.crossed[static_cast<std::size_t>(k)], lanes_[static_cast<std::size_t>(k)]);
+    for (const Lane& from : lanes_)
+      applyMisses(from.crossed[static_cast<std::size_t>(k)], lanes_[static_cast<std::size_t>(k)]);
   });
 }
 
@@ -316,16 +328,17 @@ bool OccupancyMap::occupiedAlong(Vec3 a, Vec3 b) const {
   if (!clipSegmentToBox(a, b, windowBounds())) return false;
   // Bricks without an Occupied cell are passed over, and every brick once one is found.
   bool found = false;
-  walkBrickRuns(a, b, config_.resolution * RingWindow::kBrickSide,
-                [&](const Vec3i& brick) { return found || occupied_cells_[window_.brickSlotOf(brick)] == 0; },
-                [&](const Vec3& from, const Vec3& to) {
-                  traverseSegment(from, to, config_.resolution, [&](const Vec3i& idx) {
-                    // A clipped end on the window's far faces falls in a cell just outside.
-                    found = window_.contains(idx) &&
-                            model_.classify(cells_[window_.slotOf(idx)].log_odds) == Occupancy::Occupied;
-                    return !found;
-                  });
-                });
+  walkBrickRuns(
+      a, b, config_.resolution * RingWindow::kBrickSide,
+      [&](const Vec3i& brick) { return found || occupied_cells_[window_.brickSlotOf(brick)] == 0; },
+      [&](const Vec3& from, const Vec3& to) {
+        traverseSegment(from, to, config_.resolution, [&](const Vec3i& idx) {
+          // A clipped end on the window's far faces falls in a cell just outside.
+          found = window_.contains(idx) &&
+                  model_.classify(cells_[window_.slotOf(idx)].log_odds) == Occupancy::Occupied;
+          return !found;
+        });
+      });
   return found;
 }
 
@@ -422,7 +435,8 @@ void OccupancyMap::castInvalidReturns(const msgs::RegisteredFrame& frame, const 
       if (clipSegmentToBox(ray.origin, ray.end, clip)) lane.rays.push_back(ray);
     }
   });
-  for (const Lane& lane : lanes_) infinite_rays_.insert(infinite_rays_.end(), lane.infinite.begin(), lane.infinite.end());
+  for (const Lane& lane : lanes_)
+    infinite_rays_.insert(infinite_rays_.end(), lane.infinite.begin(), lane.infinite.end());
   // Only cells the valid points left untouched: each cell changes at most once per frame.
   castFreeRays();
 }
@@ -435,8 +449,8 @@ void OccupancyMap::updateFrontierCounts(const Vec3i& idx, int delta, const SlotO
 
 void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta, const SlotOwner& owner) {
   // Each row (along RingWindow::kRowAxis) of the 3 x 3 x 3 block is three consecutive cells.
-  // Their N_f bytes change with one 16-byte add per aligned block of four cells the row touches (one, or two where it straddles
-  // blocks): 9 to 18 vector adds instead of 27 byte adds. Aligned, so that the updates of
+  // Their N_f bytes change with one 16-byte add per aligned block of four cells the row touches (one, or two
+  // where it straddles blocks): 9 to 18 vector adds instead of 27 byte adds. Aligned, so that the updates of
   // neighbouring changes hit identical blocks (a partly overlapping one would stall on store
   // forwarding). The other bytes of the cells get 0.
   static_assert(sizeof(Cell) == 4);
@@ -444,7 +458,8 @@ void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta, const SlotO
   static constexpr auto kMasks = [] {
     std::array<std::array<std::uint8_t, 32>, kCellsPerBlock> masks{};
     for (std::size_t phase = 0; phase < kCellsPerBlock; ++phase)
-      for (std::size_t i = 0; i < 3; ++i) masks[phase][(phase + i) * sizeof(Cell) + offsetof(Cell, n_f)] = 0xff;
+      for (std::size_t i = 0; i < 3; ++i)
+        masks[phase][(phase + i) * sizeof(Cell) + offsetof(Cell, n_f)] = 0xff;
     return masks;
   }();
   // Rows start at -1 along the row axis and hold a multiple of 4 cells (window sides are powers of two
@@ -459,8 +474,10 @@ void OccupancyMap::addToFrontierBlock(std::uint32_t slot, int delta, const SlotO
   const SlotOwner::Share share = owner.shareOfLayers(centre_layer, -1, 1);
   if (share == SlotOwner::Share::None) return;
   for (const CellOffsets::RowStart& row : frontier_offsets_.rowStarts()) {
-    if (share == SlotOwner::Share::Some && !owner.ownsLayer(centre_layer + static_cast<std::uint32_t>(row.y))) continue;
-    auto* block = reinterpret_cast<std::uint8_t*>(cells_.data() + (static_cast<std::int64_t>(slot) + row.linear - phase));
+    if (share == SlotOwner::Share::Some && !owner.ownsLayer(centre_layer + static_cast<std::uint32_t>(row.y)))
+      continue;
+    auto* block = reinterpret_cast<std::uint8_t*>(cells_.data() +
+                                                  (static_cast<std::int64_t>(slot) + row.linear - phase));
     for (std::size_t b = 0; b < blocks; ++b) {
       std::array<std::uint8_t, 16> bytes;
       std::memcpy(bytes.data(), block + 16 * b, sizeof(bytes));
@@ -498,7 +515,8 @@ void OccupancyMap::updateCounters(FrameStats& stats) {
                   const int delta = c.from == Occupancy::Unknown ? 1 : -1;
                   const Vec3i idx = window_.indexOfSlot(c.slot);
                   for (int axis = 0; axis < 3; ++axis) {
-                    known_in_layer_[axis][static_cast<std::size_t>(idx[axis] & (window_.size()[axis] - 1))] += delta;
+                    known_in_layer_[axis][static_cast<std::size_t>(idx[axis] & (window_.size()[axis] - 1))] +=
+                        delta;
                   }
                 });
   stats.time.inflation_ms = stage.elapsedMs();
@@ -512,7 +530,8 @@ void OccupancyMap::updateCounters(FrameStats& stats) {
             const SlotOwner::Share share = owner.shareOfLayers(layer, -1, 1);
             if (share == SlotOwner::Share::None) return;
             for (const CellOffsets::RowStart& start : frontier_offsets_.rowStarts()) {
-              if (share == SlotOwner::Share::All || owner.ownsLayer(layer + static_cast<std::uint32_t>(start.y))) {
+              if (share == SlotOwner::Share::All ||
+                  owner.ownsLayer(layer + static_cast<std::uint32_t>(start.y))) {
                 prefetchForWrite(cells_.data() + c.slot + start.linear);
               }
             }
@@ -587,15 +606,19 @@ void OccupancyMap::collectObstacleCells(const Box& box, ObstacleCells which, std
   if (which == ObstacleCells::OccupiedAndFrontier && frontiers_) {
     collectCells(
         box,
-        [this](std::uint32_t slot, Occupancy state) { return state == Occupancy::Occupied || frontierAt(slot, state); },
+        [this](std::uint32_t slot, Occupancy state) {
+          return state == Occupancy::Occupied || frontierAt(slot, state);
+        },
         out);
   } else {
-    collectCells(box, [](std::uint32_t, Occupancy state) { return state != Occupancy::Free; }, out);
+    collectCells(
+        box, [](std::uint32_t, Occupancy state) { return state != Occupancy::Free; }, out);
   }
 }
 
 void OccupancyMap::collectOccupiedCells(const Box& box, std::vector<Vec3>& out) const {
-  collectCells(box, [](std::uint32_t, Occupancy state) { return state == Occupancy::Occupied; }, out);
+  collectCells(
+      box, [](std::uint32_t, Occupancy state) { return state == Occupancy::Occupied; }, out);
 }
 
 std::optional<Vec3i> OccupancyMap::firstInflatedOnSegment(const Vec3& a, const Vec3& b) const {
@@ -604,7 +627,8 @@ std::optional<Vec3i> OccupancyMap::firstInflatedOnSegment(const Vec3& a, const V
   }
   std::optional<Vec3i> found;
   traverseSegment(a, b, config_.resolution, [&](const Vec3i& cell) {
-    if (!window_.contains(cell) || inflation_.inflationAt(window_.slotOf(cell)) != Inflation::None) found = cell;
+    if (!window_.contains(cell) || inflation_.inflationAt(window_.slotOf(cell)) != Inflation::None)
+      found = cell;
     return !found;
   });
   return found;

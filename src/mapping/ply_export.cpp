@@ -1,10 +1,10 @@
 #include "slopenav/mapping/ply_export.hpp"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <stdexcept>
 #include <vector>
-
-#include <fmt/format.h>
 
 namespace slopenav::mapping {
 
@@ -12,7 +12,8 @@ std::size_t writeOccupiedCellsPly(const OccupancyMap& map, std::ostream& out) {
   std::vector<Vec3> cells;
   map.collectOccupiedCells(map.windowBounds(), cells);
   out << "ply\nformat ascii 1.0\ncomment slopenav occupied cells, resolution " << map.resolution()
-      << " m\nelement vertex " << cells.size() << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+      << " m\nelement vertex " << cells.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
   for (const Vec3& c : cells) out << fmt::format("{:.4f} {:.4f} {:.4f}\n", c.x(), c.y(), c.z());
   return cells.size();
 }

@@ -1,9 +1,9 @@
 #include "slopenav/mapping/ring_window.hpp"
 
+#include <fmt/format.h>
+
 #include <bit>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace slopenav::mapping {
 

@@ -69,8 +69,9 @@ Mid360PatternConfig Mid360PatternConfig::fromYaml(const ConfigNode& node) {
   node.readDegrees("elevation_max_deg", c.elevation_max, Range::closed(-90.0, 90.0));
   node.readDegrees("line_spacing_deg", c.line_spacing, Range::closed(0.0, 10.0));
   if (c.elevation_max - (c.lines - 1) * c.line_spacing <= c.elevation_min) {
-    node.fail("elevation_max_deg", "the band must be wider than the fan of lines (elevation_max_deg - "
-                                   "(lines - 1) * line_spacing_deg > elevation_min_deg)");
+    node.fail("elevation_max_deg",
+              "the band must be wider than the fan of lines (elevation_max_deg - "
+              "(lines - 1) * line_spacing_deg > elevation_min_deg)");
   }
   return c;
 }

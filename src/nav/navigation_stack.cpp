@@ -1,6 +1,5 @@
 #include "slopenav/nav/navigation_stack.hpp"
 
-
 #include <spdlog/spdlog.h>
 
 #include "slopenav/common/stopwatch.hpp"
@@ -57,7 +56,8 @@ void NavigationStack::onImu(const msgs::ImuSample& sample) {
     seen_updates_ = stats.updates;
     seen_degenerate_updates_ = stats.degenerate_updates;
   }
-  while (auto frame = lio_->takeRegisteredFrame()) insertIntoMap(std::move(*frame), sample.stamp, scanned ? elapsed : 0.0);
+  while (auto frame = lio_->takeRegisteredFrame())
+    insertIntoMap(std::move(*frame), sample.stamp, scanned ? elapsed : 0.0);
 }
 
 void NavigationStack::onTruthOdometry(const msgs::Odometry& truth) {
@@ -66,7 +66,8 @@ void NavigationStack::onTruthOdometry(const msgs::Odometry& truth) {
   odometry_ = truth;
   odometry_->source = msgs::OdometrySource::GroundTruth;
   truth_registration_.addTruth(truth);
-  while (auto frame = truth_registration_.takeRegistered()) insertIntoMap(std::move(*frame), truth.stamp, 0.0);
+  while (auto frame = truth_registration_.takeRegistered())
+    insertIntoMap(std::move(*frame), truth.stamp, 0.0);
 }
 
 void NavigationStack::onLidarFrame(msgs::LidarFrame frame) {
@@ -104,7 +105,8 @@ FallbackCause NavigationStack::inputFailure(TimeNs now) const {
   if (!joystick_ || toSeconds(now - joystick_->stamp) > config_.settings.joystick_timeout_s) {
     return FallbackCause::StaleJoystick;
   }
-  if (map_->lastUpdateStamp() == 0 || toSeconds(now - map_->lastUpdateStamp()) > config_.settings.map_timeout_s) {
+  if (map_->lastUpdateStamp() == 0 ||
+      toSeconds(now - map_->lastUpdateStamp()) > config_.settings.map_timeout_s) {
     return FallbackCause::StaleMap;
   }
   if (degenerate_streak_ >= config_.settings.degenerate_updates_to_brake) return FallbackCause::LioDegenerate;
@@ -122,9 +124,10 @@ void NavigationStack::runFrontend(TimeNs now) {
       cause = FallbackCause::InvalidJoystick;
     } else if (!pending_plan_.ok()) {
       cause = FallbackCause::CorridorFailure;
-      const std::string stage = !pending_plan_.path.usable()
-                                    ? std::string("path: ") + planning::toString(pending_plan_.path.status)
-                                    : std::string("corridor: ") + planning::toString(pending_plan_.corridor.status);
+      const std::string stage =
+          !pending_plan_.path.usable()
+              ? std::string("path: ") + planning::toString(pending_plan_.path.status)
+              : std::string("corridor: ") + planning::toString(pending_plan_.corridor.status);
       ++fallbacks_.planning_failures[stage];
     }
   }
@@ -144,7 +147,8 @@ const control::Command& NavigationStack::runBackend(TimeNs now) {
   FallbackCause cause = inputFailure(now);
   if (cause == FallbackCause::None) cause = plan_cause_;
   if (!odometry_) return controller_->hoverWithoutEstimate(cause, now);
-  if (cause != FallbackCause::None) return controller_->brake(*odometry_, controller_->lastValidCorridor(), cause, now);
+  if (cause != FallbackCause::None)
+    return controller_->brake(*odometry_, controller_->lastValidCorridor(), cause, now);
   return controller_->track(*odometry_, plan_.path.path, plan_.corridor.corridor, now);
 }
 

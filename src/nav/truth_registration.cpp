@@ -8,7 +8,8 @@ constexpr TimeNs kTruthHistory = kNsPerSecond / 2;
 
 void TruthRegistration::addTruth(const msgs::Odometry& truth) {
   body_poses_.push_back({truth.stamp, {truth.position, truth.orientation}});
-  while (!body_poses_.empty() && body_poses_.front().stamp < truth.stamp - kTruthHistory) body_poses_.pop_front();
+  while (!body_poses_.empty() && body_poses_.front().stamp < truth.stamp - kTruthHistory)
+    body_poses_.pop_front();
 }
 
 void TruthRegistration::addFrame(msgs::LidarFrame frame) { frames_.push_back(std::move(frame)); }

@@ -20,28 +20,37 @@ CorridorParams CorridorParams::fromYaml(const ConfigNode& node) {
   if (p.min_shrink > p.drone_radius) node.fail("min_shrink", "must not exceed drone_radius");
   node.read("box_margin", p.box_margin, Range{0.0, 10.0, true, false});
   if (p.box_margin.minCoeff() <= p.drone_radius + p.seed_clearance) {
-    node.fail("box_margin", "every margin must exceed drone_radius + seed_clearance, or the seed's ball cannot fit "
-                            "in the box");
+    node.fail("box_margin",
+              "every margin must exceed drone_radius + seed_clearance, or the seed's ball cannot fit "
+              "in the box");
   }
   node.read("max_faces", p.max_faces, 6, 64);
   std::string cells = p.obstacle_cells == ObstacleCells::OccupiedAndFrontier ? "occupied_and_frontier"
                                                                              : "occupied_and_unknown";
   node.read("obstacle_cells", cells, {"occupied_and_frontier", "occupied_and_unknown"});
-  p.obstacle_cells =
-      cells == "occupied_and_frontier" ? ObstacleCells::OccupiedAndFrontier : ObstacleCells::OccupiedAndUnknown;
+  p.obstacle_cells = cells == "occupied_and_frontier" ? ObstacleCells::OccupiedAndFrontier
+                                                      : ObstacleCells::OccupiedAndUnknown;
   return p;
 }
 
 const char* toString(CorridorStatus status) {
   switch (status) {
-    case CorridorStatus::NotRun: return "not_run";
-    case CorridorStatus::Ok: return "ok";
-    case CorridorStatus::InvalidInput: return "invalid_input";
-    case CorridorStatus::SeedOutsideWindow: return "seed_outside_window";
-    case CorridorStatus::SeedNotFree: return "seed_not_free";
-    case CorridorStatus::SeedNearBoundary: return "seed_near_boundary";
-    case CorridorStatus::SeedTooCloseToObstacle: return "seed_too_close_to_obstacle";
-    case CorridorStatus::FaceBudgetExceeded: return "face_budget_exceeded";
+    case CorridorStatus::NotRun:
+      return "not_run";
+    case CorridorStatus::Ok:
+      return "ok";
+    case CorridorStatus::InvalidInput:
+      return "invalid_input";
+    case CorridorStatus::SeedOutsideWindow:
+      return "seed_outside_window";
+    case CorridorStatus::SeedNotFree:
+      return "seed_not_free";
+    case CorridorStatus::SeedNearBoundary:
+      return "seed_near_boundary";
+    case CorridorStatus::SeedTooCloseToObstacle:
+      return "seed_too_close_to_obstacle";
+    case CorridorStatus::FaceBudgetExceeded:
+      return "face_budget_exceeded";
   }
   return "unknown";
 }
@@ -82,7 +91,9 @@ struct SeedRoom {
 
   double extent(const Vec3& n) const { return half_cell * n.cwiseAbs().sum(); }
   /// Room of a plane with unit normal n and offset d.
-  double planeRoom(const Vec3& n, double offset) const { return offset - n.dot(seed) - extent(n) - clearance; }
+  double planeRoom(const Vec3& n, double offset) const {
+    return offset - n.dot(seed) - extent(n) - clearance;
+  }
   double roomThrough(const Vec3& n, const Vec3& q) const { return planeRoom(n, n.dot(q)); }
   bool roomForDrone(const Vec3& n, const Vec3& q) const { return roomThrough(n, q) >= drone_radius; }
   /// The shrink of a face beyond the cells' extent: the drone's radius where there is room.
@@ -135,8 +146,8 @@ Vec3 turnUntilRoom(const SeedRoom& room, const Vec3& from, const Vec3& to, const
 ///     short of a passage its No Inflation path legitimately takes.
 ///   - When the room of that plane is below min_shrink, it is turned towards the roomiest plane
 ///     just enough (20 bisection steps on the blend, deterministic) to have min_shrink.
-std::optional<msgs::Halfspace> separatingPlane(const Ellipsoid& ellipsoid, const SeedRoom& room, const Vec3& end,
-                                               const Vec3& q, bool& rotated) {
+std::optional<msgs::Halfspace> separatingPlane(const Ellipsoid& ellipsoid, const SeedRoom& room,
+                                               const Vec3& end, const Vec3& q, bool& rotated) {
   rotated = false;
   const auto through = [&q](const Vec3& n) { return msgs::Halfspace{n, n.dot(q)}; };
   const Vec3 tangent = ellipsoid.outwardNormal(q);
@@ -167,7 +178,8 @@ std::optional<BoxFace> boxFaceFor(const Vec3& q, const SeedRoom& room, const Vec
   const Vec3& seed = room.seed;
   for (int axis = 0; axis < 3; ++axis) {
     for (const bool upper : {true, false}) {
-      const double face_room = (upper ? q[axis] - seed[axis] : seed[axis] - q[axis]) - room.half_cell - room.clearance;
+      const double face_room =
+          (upper ? q[axis] - seed[axis] : seed[axis] - q[axis]) - room.half_cell - room.clearance;
       if (face_room < room.min_shrink) continue;
       const bool full = face_room >= room.drone_radius;
       const double segment_room =
@@ -234,7 +246,8 @@ void CorridorGenerator::generate(const mapping::MapQuery& map, const msgs::Refer
   if (map.occupancy(seed_cell) != Occupancy::Free) return fail(CorridorStatus::SeedNotFree);
 
   // 2. Local box, within the window, its faces with at least min_shrink of room.
-  const SeedRoom room{seed, params_.seed_clearance, params_.drone_radius, params_.min_shrink, 0.5 * map.resolution()};
+  const SeedRoom room{seed, params_.seed_clearance, params_.drone_radius, params_.min_shrink,
+                      0.5 * map.resolution()};
   const mapping::Box window = map.windowBounds();
   Vec3 lo = (seed.cwiseMin(end) - params_.box_margin).cwiseMax(window.min());
   Vec3 hi = (seed.cwiseMax(end) + params_.box_margin).cwiseMin(window.max());
@@ -260,8 +273,9 @@ void CorridorGenerator::generate(const mapping::MapQuery& map, const msgs::Refer
   faces.resize(6);  // the box faces, filled once the box is final
   const std::size_t max_planes = static_cast<std::size_t>(params_.max_faces) - 6;
   while (!candidates_.empty()) {
-    const auto nearest = std::min_element(candidates_.begin(), candidates_.end(),
-                                          [](const Candidate& x, const Candidate& y) { return x.metric < y.metric; });
+    const auto nearest =
+        std::min_element(candidates_.begin(), candidates_.end(),
+                         [](const Candidate& x, const Candidate& y) { return x.metric < y.metric; });
     const Vec3 q = nearest->point;
     if (faces.size() - 6 < max_planes) {
       bool rotated = false;
@@ -273,7 +287,8 @@ void CorridorGenerator::generate(const mapping::MapQuery& map, const msgs::Refer
       }
       faces.push_back(*plane);
       result.rotated_planes += rotated ? 1 : 0;
-      std::erase_if(candidates_, [&](const Candidate& c) { return plane->normal.dot(c.point) >= plane->offset; });
+      std::erase_if(candidates_,
+                    [&](const Candidate& c) { return plane->normal.dot(c.point) >= plane->offset; });
       continue;
     }
     // Face budget reached: move a box face onto q.

@@ -19,19 +19,25 @@ JoystickMappingParams JoystickMappingParams::fromYaml(const ConfigNode& node) {
   node.read("yaw_lookahead_s", p.yaw_lookahead, Range{0.0, 5.0, true, false});
   // psi_r - psi is wrapped downstream (eq. 13); beyond half a turn it would flip direction.
   if (p.max_yaw_rate * p.yaw_lookahead >= kPi) {
-    node.fail("yaw_lookahead_s", "max_yaw_rate_deg * yaw_lookahead_s must stay below 180 degrees, or a full "
-                                 "yaw stick would turn the wrong way");
+    node.fail("yaw_lookahead_s",
+              "max_yaw_rate_deg * yaw_lookahead_s must stay below 180 degrees, or a full "
+              "yaw stick would turn the wrong way");
   }
   return p;
 }
 
 const char* toString(JoystickStatus status) {
   switch (status) {
-    case JoystickStatus::Ok: return "ok";
-    case JoystickStatus::NonFiniteStick: return "non_finite_stick";
-    case JoystickStatus::StickOutOfRange: return "stick_out_of_range";
-    case JoystickStatus::InvalidGainLevel: return "invalid_gain_level";
-    case JoystickStatus::NonFiniteState: return "non_finite_state";
+    case JoystickStatus::Ok:
+      return "ok";
+    case JoystickStatus::NonFiniteStick:
+      return "non_finite_stick";
+    case JoystickStatus::StickOutOfRange:
+      return "stick_out_of_range";
+    case JoystickStatus::InvalidGainLevel:
+      return "invalid_gain_level";
+    case JoystickStatus::NonFiniteState:
+      return "non_finite_state";
   }
   return "unknown";
 }
@@ -73,11 +79,12 @@ LocalGoal JoystickMapping::map(const msgs::JoystickCommand& command, const Vec3&
   }
 
   const double gain = params_.gain_levels[static_cast<std::size_t>(command.gain_level)];
-  out.velocity_yaw_frame = gain * Vec3(shapeStick(command.forward), shapeStick(command.left), shapeStick(command.up))
-                                      .cwiseProduct(params_.full_stick_speed);
+  out.velocity_yaw_frame =
+      gain * Vec3(shapeStick(command.forward), shapeStick(command.left), shapeStick(command.up))
+                 .cwiseProduct(params_.full_stick_speed);
   out.yaw_rate = shapeStick(command.yaw) * params_.max_yaw_rate;
   out.goal = yawRotation(yaw) * out.velocity_yaw_frame * params_.goal_lookahead + position;  // eq. (9)
-  out.yaw_reference = wrapAngle(yaw + out.yaw_rate * params_.yaw_lookahead);               // eq. (10)
+  out.yaw_reference = wrapAngle(yaw + out.yaw_rate * params_.yaw_lookahead);                 // eq. (10)
   out.reference_speed = out.velocity_yaw_frame.norm();
   return out;
 }

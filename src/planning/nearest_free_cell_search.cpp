@@ -12,19 +12,26 @@ using mapping::Occupancy;
 
 const char* toString(EscapeOutcome outcome) {
   switch (outcome) {
-    case EscapeOutcome::NotRun: return "not_run";
-    case EscapeOutcome::Found: return "found";
-    case EscapeOutcome::BudgetExhausted: return "budget_exhausted";
-    case EscapeOutcome::RadiusExhausted: return "radius_exhausted";
-    case EscapeOutcome::StartOutsideWindow: return "start_outside_window";
+    case EscapeOutcome::NotRun:
+      return "not_run";
+    case EscapeOutcome::Found:
+      return "found";
+    case EscapeOutcome::BudgetExhausted:
+      return "budget_exhausted";
+    case EscapeOutcome::RadiusExhausted:
+      return "radius_exhausted";
+    case EscapeOutcome::StartOutsideWindow:
+      return "start_outside_window";
   }
   return "unknown";
 }
 
 NearestFreeCellSearch::NearestFreeCellSearch(int connectivity, double max_radius, int node_budget)
     : node_budget_(node_budget), max_radius_(max_radius) {
-  if (connectivity != 6 && connectivity != 26) throw std::invalid_argument("BFS connectivity must be 6 or 26");
-  if (!(max_radius > 0.0) || !std::isfinite(max_radius)) throw std::invalid_argument("BFS radius must be > 0");
+  if (connectivity != 6 && connectivity != 26)
+    throw std::invalid_argument("BFS connectivity must be 6 or 26");
+  if (!(max_radius > 0.0) || !std::isfinite(max_radius))
+    throw std::invalid_argument("BFS radius must be > 0");
   if (node_budget <= 0) throw std::invalid_argument("BFS node budget must be > 0");
   // Faces first, then edges, then corners: a fixed order makes every tie-break deterministic,
   // and a cell's face neighbours are reached through it before its diagonal ones.
@@ -44,7 +51,8 @@ void NearestFreeCellSearch::prepareWorkspace(double resolution) {
   workspace_resolution_ = resolution;
   // A cell belongs to the search ball when its centre is within max_radius of the start cell's.
   radius_cells_ = static_cast<int>(std::floor(max_radius_ / resolution + 1e-9));
-  radius_cells_sq_ = static_cast<int>(std::floor((max_radius_ / resolution) * (max_radius_ / resolution) + 1e-9));
+  radius_cells_sq_ =
+      static_cast<int>(std::floor((max_radius_ / resolution) * (max_radius_ / resolution) + 1e-9));
   side_ = 2 * radius_cells_ + 1;
   const std::size_t cells = static_cast<std::size_t>(side_) * side_ * side_;
   visited_generation_.assign(cells, 0);
@@ -54,7 +62,8 @@ void NearestFreeCellSearch::prepareWorkspace(double resolution) {
 }
 
 int NearestFreeCellSearch::localIndex(const Vec3i& offset) const {
-  return ((offset.z() + radius_cells_) * side_ + (offset.y() + radius_cells_)) * side_ + (offset.x() + radius_cells_);
+  return ((offset.z() + radius_cells_) * side_ + (offset.y() + radius_cells_)) * side_ +
+         (offset.x() + radius_cells_);
 }
 
 void NearestFreeCellSearch::search(const mapping::MapQuery& map, const Vec3& from, EscapeResult& result) {

@@ -20,12 +20,18 @@ PathSearchParams PathSearchParams::fromYaml(const ConfigNode& node) {
 
 const char* toString(PathSearchStatus status) {
   switch (status) {
-    case PathSearchStatus::NotRun: return "not_run";
-    case PathSearchStatus::Ok: return "ok";
-    case PathSearchStatus::GoalRelocationFailed: return "goal_relocation_failed";
-    case PathSearchStatus::InvalidInput: return "invalid_input";
-    case PathSearchStatus::StartOutsideWindow: return "start_outside_window";
-    case PathSearchStatus::StartEscapeFailed: return "start_escape_failed";
+    case PathSearchStatus::NotRun:
+      return "not_run";
+    case PathSearchStatus::Ok:
+      return "ok";
+    case PathSearchStatus::GoalRelocationFailed:
+      return "goal_relocation_failed";
+    case PathSearchStatus::InvalidInput:
+      return "invalid_input";
+    case PathSearchStatus::StartOutsideWindow:
+      return "start_outside_window";
+    case PathSearchStatus::StartEscapeFailed:
+      return "start_escape_failed";
   }
   return "unknown";
 }
@@ -51,7 +57,8 @@ Vec3 clipToWindow(const mapping::MapQuery& map, const Vec3& start, const Vec3& g
 
 ReferencePathSearch::ReferencePathSearch(const PathSearchParams& params)
     : params_(params), bfs_(params.connectivity, params.max_search_radius, params.node_budget) {
-  if (!(params.escape_speed > 0.0)) throw std::invalid_argument("path search parameters: need escape_speed > 0");
+  if (!(params.escape_speed > 0.0))
+    throw std::invalid_argument("path search parameters: need escape_speed > 0");
 }
 
 void ReferencePathSearch::appendEscapePath(const mapping::MapQuery& map, const Vec3& position,
@@ -79,7 +86,8 @@ void ReferencePathSearch::search(const mapping::MapQuery& map, const Vec3& posit
   path.yaw_reference = goal.yaw_reference;
   path.reference_speed = 0.0;
 
-  if (!allFinite(position) || !goal.valid() || !allFinite(goal.goal) || !std::isfinite(goal.reference_speed)) {
+  if (!allFinite(position) || !goal.valid() || !allFinite(goal.goal) ||
+      !std::isfinite(goal.reference_speed)) {
     result.status = PathSearchStatus::InvalidInput;
     return;
   }
@@ -125,8 +133,8 @@ void ReferencePathSearch::search(const mapping::MapQuery& map, const Vec3& posit
   path.points.push_back(p_s);
   path.points.push_back(result.farthest.end);
   path.goal = result.farthest.end;
-  path.reference_speed = result.start_inflated ? std::max(goal.reference_speed, params_.escape_speed)
-                                               : goal.reference_speed;
+  path.reference_speed =
+      result.start_inflated ? std::max(goal.reference_speed, params_.escape_speed) : goal.reference_speed;
 }
 
 }  // namespace slopenav::planning

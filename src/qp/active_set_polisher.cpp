@@ -147,7 +147,8 @@ bool ActiveSetPolisher::kktHolds(const CompactProblem& p) {
   const double y_scale = std::max(1.0, y_active_.head(count).cwiseAbs().maxCoeff());
   for (Eigen::Index a = 0; a < count; ++a) {
     const signed char side = sides_[static_cast<std::size_t>(a)];
-    if ((side < 0 && y_active_[a] > tol * y_scale) || (side > 0 && y_active_[a] < -tol * y_scale)) return false;
+    if ((side < 0 && y_active_[a] > tol * y_scale) || (side > 0 && y_active_[a] < -tol * y_scale))
+      return false;
   }
   const Vector& l = *p.l;
   const Vector& u = *p.u;
@@ -165,8 +166,8 @@ bool ActiveSetPolisher::kktHolds(const CompactProblem& p) {
   for (Eigen::Index j = 0; j < n_; ++j) {
     const double unscale = (*p.dual_unscale)[j];
     dual = std::max(dual, std::abs(px_[j] + (*p.q)[j] + aty_[j]) * unscale);
-    dual_scale = std::max({dual_scale, std::abs(px_[j]) * unscale, std::abs(aty_[j]) * unscale,
-                           std::abs((*p.q)[j]) * unscale});
+    dual_scale = std::max(
+        {dual_scale, std::abs(px_[j]) * unscale, std::abs(aty_[j]) * unscale, std::abs((*p.q)[j]) * unscale});
   }
   if (dual > tol * std::max(1.0, dual_scale)) return false;
   primal_ = std::max(primal, 0.0);

@@ -11,7 +11,8 @@ std::optional<AdmmSettings::Problem> AdmmSettings::firstProblem() const {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!positive(rho_min)) return Problem{"rho_min", "must be a positive number"};
   if (!positive(rho_max) || rho_max < rho_min) return Problem{"rho_max", "must be a number >= rho_min"};
-  if (!positive(rho) || rho < rho_min || rho > rho_max) return Problem{"rho", "must lie in [rho_min, rho_max]"};
+  if (!positive(rho) || rho < rho_min || rho > rho_max)
+    return Problem{"rho", "must lie in [rho_min, rho_max]"};
   if (!positive(equality_rho_factor)) return Problem{"equality_rho_factor", "must be a positive number"};
   if (!positive(sigma)) return Problem{"sigma", "must be a positive number"};
   if (!(alpha > 0.0 && alpha < 2.0)) return Problem{"alpha", "must lie in (0, 2)"};

@@ -5,7 +5,6 @@
 #include <limits>
 #include <stdexcept>
 
-
 namespace slopenav::qp {
 
 namespace {
@@ -24,12 +23,18 @@ constexpr double kTinyNorm = 1e-30;
 
 const char* toString(SolveStatus status) {
   switch (status) {
-    case SolveStatus::Solved: return "solved";
-    case SolveStatus::MaxIterations: return "max_iterations";
-    case SolveStatus::PrimalInfeasible: return "primal_infeasible";
-    case SolveStatus::DualInfeasible: return "dual_infeasible";
-    case SolveStatus::NonConvex: return "non_convex";
-    case SolveStatus::InvalidInput: return "invalid_input";
+    case SolveStatus::Solved:
+      return "solved";
+    case SolveStatus::MaxIterations:
+      return "max_iterations";
+    case SolveStatus::PrimalInfeasible:
+      return "primal_infeasible";
+    case SolveStatus::DualInfeasible:
+      return "dual_infeasible";
+    case SolveStatus::NonConvex:
+      return "non_convex";
+    case SolveStatus::InvalidInput:
+      return "invalid_input";
   }
   return "unknown";
 }
@@ -127,7 +132,8 @@ bool AdmmSolver::setVectors(const Vector& q, const Vector& l, const Vector& u) {
   for (Eigen::Index i = 0; i < m_; ++i) {
     if (std::isnan(l[i]) || std::isnan(u[i])) return rejectVectors("l or u has a NaN entry");
     if (l[i] > u[i]) return rejectVectors("a lower bound exceeds its upper bound");
-    if (isUpperInfinite(l[i]) || isLowerInfinite(u[i])) return rejectVectors("a bound is infinite on the wrong side");
+    if (isUpperInfinite(l[i]) || isLowerInfinite(u[i]))
+      return rejectVectors("a bound is infinite on the wrong side");
   }
   q_ = q;
   l_ = l;
@@ -137,9 +143,13 @@ bool AdmmSolver::setVectors(const Vector& q, const Vector& l, const Vector& u) {
   return true;
 }
 
-const char* AdmmSolver::inputError() const { return *matrices_error_ != '\0' ? matrices_error_ : vectors_error_; }
+const char* AdmmSolver::inputError() const {
+  return *matrices_error_ != '\0' ? matrices_error_ : vectors_error_;
+}
 
-bool AdmmSolver::setProblem(const DenseQp& qp) { return setMatrices(qp.P, qp.A) && setVectors(qp.q, qp.l, qp.u); }
+bool AdmmSolver::setProblem(const DenseQp& qp) {
+  return setMatrices(qp.P, qp.A) && setVectors(qp.q, qp.l, qp.u);
+}
 
 bool AdmmSolver::warmStart(const Vector& x) {
   if (x.size() != n_ || !x.allFinite()) return false;
@@ -327,10 +337,11 @@ AdmmSolver::Residuals AdmmSolver::computeResiduals() {
     const double d_inv = d_unscale_[j];
     const double res = std::abs(px_[j] + q_s_[j] + aty_[j]);
     r.dual = std::max(r.dual, res * d_inv);
-    r.dual_scale = std::max({r.dual_scale, std::abs(px_[j]) * d_inv, std::abs(aty_[j]) * d_inv,
-                             std::abs(q_s_[j]) * d_inv});
+    r.dual_scale = std::max(
+        {r.dual_scale, std::abs(px_[j]) * d_inv, std::abs(aty_[j]) * d_inv, std::abs(q_s_[j]) * d_inv});
     r.dual_scaled = std::max(r.dual_scaled, res);
-    r.dual_scale_scaled = std::max({r.dual_scale_scaled, std::abs(px_[j]), std::abs(aty_[j]), std::abs(q_s_[j])});
+    r.dual_scale_scaled =
+        std::max({r.dual_scale_scaled, std::abs(px_[j]), std::abs(aty_[j]), std::abs(q_s_[j])});
   }
   return r;
 }
@@ -402,7 +413,8 @@ void AdmmSolver::adaptRho(const Residuals& r) {
   const double dual = r.dual_scaled / (r.dual_scale_scaled + kRatioFloor);
   const double proposed =
       std::clamp(rho_ * std::sqrt(primal / (dual + kRatioFloor)), settings_.rho_min, settings_.rho_max);
-  if (proposed > rho_ * settings_.adaptive_rho_tolerance || proposed < rho_ / settings_.adaptive_rho_tolerance) {
+  if (proposed > rho_ * settings_.adaptive_rho_tolerance ||
+      proposed < rho_ / settings_.adaptive_rho_tolerance) {
     rho_ = proposed;
     setRhoVector();
     factor();

@@ -42,7 +42,8 @@ Bool evalG(Index n, Number* x, Bool, Index m, Number* g, UserDataPtr data) {
   return TRUE;
 }
 
-Bool evalJacG(Index, Number*, Bool, Index, Index nele, Index* row, Index* col, Number* values, UserDataPtr data) {
+Bool evalJacG(Index, Number*, Bool, Index, Index nele, Index* row, Index* col, Number* values,
+              UserDataPtr data) {
   const Problem& p = problemOf(data);
   for (Index k = 0; k < nele; ++k) {
     const auto ks = static_cast<std::size_t>(k);
@@ -71,8 +72,8 @@ Bool evalH(Index, Number*, Bool, Number obj_factor, Index, Number*, Bool, Index 
   return TRUE;
 }
 
-Bool countIteration(Index, Index iter_count, Number, Number, Number, Number, Number, Number, Number, Number, Index,
-                    UserDataPtr data) {
+Bool countIteration(Index, Index iter_count, Number, Number, Number, Number, Number, Number, Number, Number,
+                    Index, UserDataPtr data) {
   problemOf(data).iterations = iter_count;
   return TRUE;
 }
@@ -124,10 +125,9 @@ ReferenceSolution solveWithIpopt(const DenseQp& qp, double tolerance, int max_it
   }
   std::vector<Number> x_l(static_cast<std::size_t>(n), -2.0 * kIpoptInfinity);
   std::vector<Number> x_u(static_cast<std::size_t>(n), 2.0 * kIpoptInfinity);
-  IpoptProblem ipopt = CreateIpoptProblem(n, x_l.data(), x_u.data(), m, g_l.data(), g_u.data(),
-                                          static_cast<Index>(p.jac_row.size()),
-                                          static_cast<Index>(p.hess_row.size()), 0, &evalF, &evalG, &evalGradF,
-                                          &evalJacG, &evalH);
+  IpoptProblem ipopt = CreateIpoptProblem(
+      n, x_l.data(), x_u.data(), m, g_l.data(), g_u.data(), static_cast<Index>(p.jac_row.size()),
+      static_cast<Index>(p.hess_row.size()), 0, &evalF, &evalG, &evalGradF, &evalJacG, &evalH);
   ReferenceSolution result;
   if (ipopt == nullptr) return result;
   setOption(ipopt, "print_level", 0);
@@ -151,10 +151,18 @@ ReferenceSolution solveWithIpopt(const DenseQp& qp, double tolerance, int max_it
   result.objective = qp.objective(result.x);
   switch (status) {
     case Solve_Succeeded:
-    case Solved_To_Acceptable_Level: result.outcome = ReferenceSolution::Outcome::Solved; break;
-    case Infeasible_Problem_Detected: result.outcome = ReferenceSolution::Outcome::Infeasible; break;
-    case Diverging_Iterates: result.outcome = ReferenceSolution::Outcome::Unbounded; break;
-    default: result.outcome = ReferenceSolution::Outcome::Failed; break;
+    case Solved_To_Acceptable_Level:
+      result.outcome = ReferenceSolution::Outcome::Solved;
+      break;
+    case Infeasible_Problem_Detected:
+      result.outcome = ReferenceSolution::Outcome::Infeasible;
+      break;
+    case Diverging_Iterates:
+      result.outcome = ReferenceSolution::Outcome::Unbounded;
+      break;
+    default:
+      result.outcome = ReferenceSolution::Outcome::Failed;
+      break;
   }
   return result;
 }

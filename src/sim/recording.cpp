@@ -1,11 +1,11 @@
 #include "slopenav/sim/recording.hpp"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <bit>
 #include <cstring>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace slopenav::sim {
 
@@ -67,7 +67,8 @@ LidarLogReader::LidarLogReader(const std::filesystem::path& file) : file_(file),
   if (!in_) throw std::runtime_error(fmt::format("{}: cannot open", file.string()));
   std::array<char, 8> magic{};
   in_.read(magic.data(), magic.size());
-  if (!in_ || magic != kMagic) throw std::runtime_error(fmt::format("{}: not a slopenav LiDAR log", file.string()));
+  if (!in_ || magic != kMagic)
+    throw std::runtime_error(fmt::format("{}: not a slopenav LiDAR log", file.string()));
 }
 
 std::optional<msgs::LidarFrame> LidarLogReader::next() {
@@ -85,7 +86,8 @@ std::optional<msgs::LidarFrame> LidarLogReader::next() {
   std::vector<char> bytes(static_cast<std::size_t>(count) * kPointBytes);
   in_.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (in_.gcount() != static_cast<std::streamsize>(bytes.size())) {
-    throw std::runtime_error(fmt::format("{}: truncated frame at time {} ns", file_.string(), frame.timebase_ns));
+    throw std::runtime_error(
+        fmt::format("{}: truncated frame at time {} ns", file_.string(), frame.timebase_ns));
   }
   frame.points.resize(count);
   cursor = bytes.data();
@@ -111,7 +113,8 @@ ImuLogWriter::ImuLogWriter(const std::filesystem::path& file, bool acceleration_
 void ImuLogWriter::write(const msgs::ImuSample& s) {
   const Vec3& g = s.angular_velocity;
   const Vec3& a = s.linear_acceleration;
-  out_ << fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", s.stamp, g.x(), g.y(), g.z(), a.x(), a.y(), a.z());
+  out_ << fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", s.stamp, g.x(), g.y(), g.z(), a.x(),
+                      a.y(), a.z());
 }
 
 }  // namespace slopenav::sim

@@ -1,9 +1,9 @@
 #include "slopenav/sim/scenario.hpp"
 
-#include <algorithm>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include <algorithm>
 
 namespace slopenav::sim {
 
@@ -53,7 +53,8 @@ std::vector<ScenarioListing> listScenarios(const std::filesystem::path& folder) 
   return out;
 }
 
-std::filesystem::path resolveScenario(const std::string& name_or_path, const std::filesystem::path& config_dir) {
+std::filesystem::path resolveScenario(const std::string& name_or_path,
+                                      const std::filesystem::path& config_dir) {
   const std::filesystem::path as_path(name_or_path);
   if (as_path.extension() == ".yaml" && std::filesystem::exists(as_path)) return as_path;
   const std::filesystem::path builtin = config_dir / "scenarios" / (name_or_path + ".yaml");

@@ -18,8 +18,8 @@ constexpr double kTorsoTop = 1.40;
 constexpr double kTorsoRadius = 0.16;
 constexpr double kShoulderRadius = 0.08;
 constexpr double kHeadRadius = 0.11;
-constexpr double kStrideLength = 1.4;     // one full gait cycle (two steps), m
-constexpr double kLegSwing = 0.45;        // peak leg angle from vertical while walking, rad
+constexpr double kStrideLength = 1.4;  // one full gait cycle (two steps), m
+constexpr double kLegSwing = 0.45;     // peak leg angle from vertical while walking, rad
 
 void finishBound(ActorShape& shape) {
   Aabb box;
@@ -89,8 +89,8 @@ double WalkingPerson::distanceWalkedAt(TimeNs t) const {
 Vec3 WalkingPerson::feetAt(TimeNs t) const {
   const double s = distanceWalkedAt(t);
   const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
-  const std::size_t i = it == cumulative_.end() ? cumulative_.size() - 1
-                                                : static_cast<std::size_t>(it - cumulative_.begin());
+  const std::size_t i =
+      it == cumulative_.end() ? cumulative_.size() - 1 : static_cast<std::size_t>(it - cumulative_.begin());
   if (i == 0 || i >= spec_.path.size()) return spec_.path[std::min(i, spec_.path.size() - 1)];
   const double len = cumulative_[i] - cumulative_[i - 1];
   const double u = len > 0.0 ? (s - cumulative_[i - 1]) / len : 0.0;

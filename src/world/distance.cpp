@@ -29,7 +29,7 @@ Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
   // Degenerate (collinear) triangle: the closest of its three edges.
   Vec3 best = a + ab * closestParameterOnSegment(p, a, b);
   for (const Vec3& q : {Vec3(a + ac * closestParameterOnSegment(p, a, c)),
-                       Vec3(b + (c - b) * closestParameterOnSegment(p, b, c))}) {
+                        Vec3(b + (c - b) * closestParameterOnSegment(p, b, c))}) {
     if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
   }
   return best;

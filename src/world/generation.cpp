@@ -27,7 +27,8 @@ double RouteClearance::distance(const Vec3& a, const Vec3& b, double limit) cons
   for (const Leg& leg : legs_) {
     const double reach = std::min(best, limit);
     // Boxes farther apart than `reach` cannot hold a closer pair of points.
-    if ((lo.array() > leg.box.max.array() + reach).any() || (hi.array() < leg.box.min.array() - reach).any()) continue;
+    if ((lo.array() > leg.box.max.array() + reach).any() || (hi.array() < leg.box.min.array() - reach).any())
+      continue;
     best = std::min(best, segmentDistance(a, b, leg.a, leg.b));
   }
   return best;
@@ -79,9 +80,7 @@ Vec3 randomUnitVector(Rng& rng) {
   return {r * std::cos(az), r * std::sin(az), z};
 }
 
-Vec3 randomInUnitBall(Rng& rng) {
-  return randomUnitVector(rng) * std::cbrt(rng.uniform());
-}
+Vec3 randomInUnitBall(Rng& rng) { return randomUnitVector(rng) * std::cbrt(rng.uniform()); }
 
 Vec3 lift(const Vec2& xy, double z) { return {xy.x(), xy.y(), z}; }
 

@@ -19,7 +19,9 @@ class RouteClearance {
   double distance(const Vec3& a, const Vec3& b, double limit) const;
   double distance(const Vec3& p, double limit) const { return distance(p, p, limit); }
   /// True when the segment keeps at least `clearance` from the route.
-  bool clear(const Vec3& a, const Vec3& b, double clearance) const { return distance(a, b, clearance) >= clearance; }
+  bool clear(const Vec3& a, const Vec3& b, double clearance) const {
+    return distance(a, b, clearance) >= clearance;
+  }
 
  private:
   struct Leg {

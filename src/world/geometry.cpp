@@ -9,8 +9,8 @@ namespace slopenav::world {
 namespace {
 
 constexpr std::string_view kKindNames[kObjectKindCount] = {
-    "terrain", "trunk", "branch", "foliage", "vine", "post", "wire_rope",
-    "net", "scaffold_rod", "box", "stone", "stairs", "person",
+    "terrain", "trunk",        "branch", "foliage", "vine",   "post",   "wire_rope",
+    "net",     "scaffold_rod", "box",    "stone",   "stairs", "person",
 };
 
 }  // namespace

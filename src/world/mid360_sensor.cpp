@@ -15,7 +15,7 @@ namespace slopenav::world {
 namespace {
 
 // Sub-streams of the sensor seed.
-constexpr std::uint64_t kRayStream = 0x5241590000000001ull;    // pass-through of partial occluders
+constexpr std::uint64_t kRayStream = 0x5241590000000001ull;     // pass-through of partial occluders
 constexpr std::uint64_t kReturnStream = 0x5245540000000002ull;  // blind decision and range noise
 
 // Firings cast per Embree batch (sensor-frame directions and rays live on the stack).
@@ -43,7 +43,8 @@ class SensorPoseAlongTrajectory {
   Pose operator()(TimeNs t) {
     const long segment = cursor_.seek(t);
     if (segment < 0) return samples_.front().pose.compose(body_from_sensor_);
-    if (segment >= static_cast<long>(samples_.size()) - 1) return samples_.back().pose.compose(body_from_sensor_);
+    if (segment >= static_cast<long>(samples_.size()) - 1)
+      return samples_.back().pose.compose(body_from_sensor_);
     const StampedPose& a = samples_[static_cast<std::size_t>(segment)];
     const StampedPose& b = samples_[static_cast<std::size_t>(segment) + 1];
     if (segment != arc_segment_) {
@@ -66,7 +67,8 @@ class SensorPoseAlongTrajectory {
 
  private:
   static const std::vector<StampedPose>& nonEmpty(const std::vector<StampedPose>& trajectory) {
-    if (trajectory.empty()) throw std::invalid_argument("Mid360Sensor::capture: the body trajectory is empty");
+    if (trajectory.empty())
+      throw std::invalid_argument("Mid360Sensor::capture: the body trajectory is empty");
     return trajectory;
   }
 
@@ -149,21 +151,24 @@ Mid360Sensor::Mid360Sensor(const Mid360SensorConfig& config, const Scene& scene,
   }
 }
 
-msgs::LidarFrame Mid360Sensor::capture(TimeNs t_begin, TimeNs t_end, const std::function<Pose(TimeNs)>& sensor_pose_at,
-                                       TimeNs t_scene, CaptureStats* stats) const {
+msgs::LidarFrame Mid360Sensor::capture(TimeNs t_begin, TimeNs t_end,
+                                       const std::function<Pose(TimeNs)>& sensor_pose_at, TimeNs t_scene,
+                                       CaptureStats* stats) const {
   return captureWith(t_begin, t_end, sensor_pose_at, t_scene, stats);
 }
 
-msgs::LidarFrame Mid360Sensor::capture(TimeNs t_begin, TimeNs t_end, const std::vector<StampedPose>& body_trajectory,
-                                       TimeNs t_scene, CaptureStats* stats) const {
+msgs::LidarFrame Mid360Sensor::capture(TimeNs t_begin, TimeNs t_end,
+                                       const std::vector<StampedPose>& body_trajectory, TimeNs t_scene,
+                                       CaptureStats* stats) const {
   SensorPoseAlongTrajectory sensor_pose_at(body_trajectory, config_.body_from_lidar);
   return captureWith(t_begin, t_end, sensor_pose_at, t_scene, stats);
 }
 
 template <class SensorPoseAt>
-msgs::LidarFrame Mid360Sensor::captureWith(TimeNs t_begin, TimeNs t_end, SensorPoseAt& sensor_pose_at, TimeNs t_scene,
-                                           CaptureStats* stats) const {
-  if (t_begin < 0 || t_end < t_begin) throw std::invalid_argument("Mid360Sensor::capture: need 0 <= t_begin <= t_end");
+msgs::LidarFrame Mid360Sensor::captureWith(TimeNs t_begin, TimeNs t_end, SensorPoseAt& sensor_pose_at,
+                                           TimeNs t_scene, CaptureStats* stats) const {
+  if (t_begin < 0 || t_end < t_begin)
+    throw std::invalid_argument("Mid360Sensor::capture: need 0 <= t_begin <= t_end");
   if (t_end - t_begin > 4 * kNsPerSecond) {
     throw std::invalid_argument("Mid360Sensor::capture: a frame may span at most 4 s (32-bit time offsets)");
   }
@@ -192,9 +197,11 @@ msgs::LidarFrame Mid360Sensor::captureWith(TimeNs t_begin, TimeNs t_end, SensorP
                                     " ns is not finite");
       }
       sensor_dirs[j] = pattern_.direction(t, pattern_.firingLine(k));
-      rays[j] = RayQuery{pose.position, pose.orientation * sensor_dirs[j], cast_range_, hashOf(seed_, k, kRayStream)};
+      rays[j] = RayQuery{pose.position, pose.orientation * sensor_dirs[j], cast_range_,
+                         hashOf(seed_, k, kRayStream)};
     }
-    scene_.intersect(std::span<const RayQuery>(rays.data(), n), actors, std::span<std::optional<RayHit>>(hits.data(), n));
+    scene_.intersect(std::span<const RayQuery>(rays.data(), n), actors,
+                     std::span<std::optional<RayHit>>(hits.data(), n));
     for (std::size_t j = 0; j < n; ++j) {
       const std::uint64_t k = k0 + j;
       msgs::LidarPoint& out = frame.points[static_cast<std::size_t>(k - k_begin)];
@@ -224,7 +231,8 @@ msgs::LidarFrame Mid360Sensor::captureWith(TimeNs t_begin, TimeNs t_end, SensorP
       out.x = static_cast<float>(p.x());
       out.y = static_cast<float>(p.y());
       out.z = static_cast<float>(p.z());
-      out.reflectivity = static_cast<std::uint8_t>(std::lround(100.0 * std::clamp(hit->reflectivity, 0.0f, 1.0f)));
+      out.reflectivity =
+          static_cast<std::uint8_t>(std::lround(100.0 * std::clamp(hit->reflectivity, 0.0f, 1.0f)));
       ++counts.valid;
     }
   }

@@ -59,7 +59,8 @@ struct PlyBuilder {
   void addSphere(const Vec3& c, double r, ObjectKind kind) {
     // An octahedron is enough to show a head or a joint.
     const auto base = static_cast<std::uint32_t>(vertices.size());
-    constexpr double kDirections[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    constexpr double kDirections[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                          {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
     for (const auto& d : kDirections) vertices.push_back((c + r * Vec3(d[0], d[1], d[2])).cast<float>());
     const auto color = colorOf(kind);
     constexpr std::uint32_t tris[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
@@ -72,19 +73,32 @@ struct PlyBuilder {
 
 std::array<std::uint8_t, 3> colorOf(ObjectKind kind) {
   switch (kind) {
-    case ObjectKind::Terrain: return {150, 120, 85};
-    case ObjectKind::Trunk: return {95, 65, 40};
-    case ObjectKind::Branch: return {130, 95, 60};
-    case ObjectKind::Foliage: return {60, 150, 55};
-    case ObjectKind::Vine: return {110, 170, 60};
-    case ObjectKind::Post: return {70, 70, 80};
-    case ObjectKind::WireRope: return {200, 200, 210};
-    case ObjectKind::Net: return {40, 200, 200};
-    case ObjectKind::ScaffoldRod: return {240, 150, 30};
-    case ObjectKind::Box: return {200, 170, 120};
-    case ObjectKind::Stone: return {130, 130, 130};
-    case ObjectKind::Stairs: return {180, 180, 170};
-    case ObjectKind::Person: return {220, 40, 40};
+    case ObjectKind::Terrain:
+      return {150, 120, 85};
+    case ObjectKind::Trunk:
+      return {95, 65, 40};
+    case ObjectKind::Branch:
+      return {130, 95, 60};
+    case ObjectKind::Foliage:
+      return {60, 150, 55};
+    case ObjectKind::Vine:
+      return {110, 170, 60};
+    case ObjectKind::Post:
+      return {70, 70, 80};
+    case ObjectKind::WireRope:
+      return {200, 200, 210};
+    case ObjectKind::Net:
+      return {40, 200, 200};
+    case ObjectKind::ScaffoldRod:
+      return {240, 150, 30};
+    case ObjectKind::Box:
+      return {200, 170, 120};
+    case ObjectKind::Stone:
+      return {130, 130, 130};
+    case ObjectKind::Stairs:
+      return {180, 180, 170};
+    case ObjectKind::Person:
+      return {220, 40, 40};
   }
   return {255, 0, 255};
 }
@@ -94,8 +108,8 @@ void writePly(const World& world, const std::filesystem::path& file, TimeNs acto
   for (const auto& m : world.meshes) ply.addMesh(m);
   for (const auto& c : world.curves) {
     for (std::size_t i = 0; i + 1 < c.points.size(); ++i) {
-      ply.addTube(c.points[i].position.cast<double>(), c.points[i].radius, c.points[i + 1].position.cast<double>(),
-                  c.points[i + 1].radius, c.kind);
+      ply.addTube(c.points[i].position.cast<double>(), c.points[i].radius,
+                  c.points[i + 1].position.cast<double>(), c.points[i + 1].radius, c.kind);
     }
   }
   for (const auto& a : world.actors) {
@@ -108,9 +122,11 @@ void writePly(const World& world, const std::filesystem::path& file, TimeNs acto
   std::ofstream out(file, std::ios::binary);
   if (!out) throw std::runtime_error("writePly: cannot open " + file.string());
   out << "ply\nformat binary_little_endian 1.0\ncomment slopenav world\n"
-      << "element vertex " << ply.vertices.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
+      << "element vertex " << ply.vertices.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\n"
       << "element face " << ply.faces.size()
-      << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+      << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar "
+         "blue\n"
       << "end_header\n";
   for (const Vec3f& v : ply.vertices) {
     const float xyz[3] = {v.x(), v.y(), v.z()};

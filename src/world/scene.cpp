@@ -79,7 +79,8 @@ struct Scene::Impl {
   void checkDevice(const char* step) const {
     const RTCError err = rtcGetDeviceError(device);
     if (err != RTC_ERROR_NONE) {
-      throw std::runtime_error(std::string("Embree error ") + std::to_string(static_cast<int>(err)) + " while " + step);
+      throw std::runtime_error(std::string("Embree error ") + std::to_string(static_cast<int>(err)) +
+                               " while " + step);
     }
   }
 
@@ -104,7 +105,8 @@ struct Scene::Impl {
       const TriangleMesh& m = world.meshes[mi];
       if ((m.return_probability < 1.0f) != partial_occluders) continue;
       for (const Vec3f& p : m.vertices) {
-        if (!p.allFinite()) throw std::invalid_argument("Scene: mesh " + std::to_string(mi) + " has a non-finite vertex");
+        if (!p.allFinite())
+          throw std::invalid_argument("Scene: mesh " + std::to_string(mi) + " has a non-finite vertex");
         v[3 * vbase] = p.x();
         v[3 * vbase + 1] = p.y();
         v[3 * vbase + 2] = p.z();
@@ -116,7 +118,8 @@ struct Scene::Impl {
           if (t[static_cast<std::size_t>(k)] >= m.vertices.size()) {
             throw std::invalid_argument("Scene: mesh " + std::to_string(mi) + " indexes a missing vertex");
           }
-          idx[3 * tri + static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(first + t[static_cast<std::size_t>(k)]);
+          idx[3 * tri + static_cast<std::size_t>(k)] =
+              static_cast<std::uint32_t>(first + t[static_cast<std::size_t>(k)]);
         }
         set.object.push_back(static_cast<std::uint32_t>(mi));
         ++tri;
@@ -166,8 +169,8 @@ struct Scene::Impl {
     RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
                                                           4 * sizeof(float), n_vertices));
-    auto* idx = static_cast<std::uint32_t*>(
-        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(std::uint32_t), n_segments));
+    auto* idx = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(std::uint32_t), n_segments));
     // Neighbour flags make consecutive segments one smooth tube (no caps inside the joints).
     auto* flags = static_cast<std::uint8_t*>(
         rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, 1, n_segments));
@@ -329,7 +332,8 @@ struct Scene::Impl {
     const Impl& s = *st->self;
     const float* a = s.curve_vertices + 4 * static_cast<std::size_t>(s.curve_index[args->primID]);
     const float* b = a + 4;
-    const SurfacePoint sp = closestOnRoundCone(st->p, Vec3(a[0], a[1], a[2]), a[3], Vec3(b[0], b[1], b[2]), b[3]);
+    const SurfacePoint sp =
+        closestOnRoundCone(st->p, Vec3(a[0], a[1], a[2]), a[3], Vec3(b[0], b[1], b[2]), b[3]);
     return s.offer(*st, sp, s.curve_object[args->primID], args->query);
   }
 };
@@ -389,10 +393,11 @@ std::optional<RayHit> Scene::intersect(const Vec3& origin, const Vec3& unit_dir,
 std::optional<RayHit> Scene::intersect(const RayQuery& ray, TimeNs t) const {
   std::optional<RayHit> hit;
   const Impl& s = *impl_;
-  intersect(std::span<const RayQuery>(&ray, 1), std::span<const ActorShape>(), std::span<std::optional<RayHit>>(&hit, 1));
+  intersect(std::span<const RayQuery>(&ray, 1), std::span<const ActorShape>(),
+            std::span<std::optional<RayHit>>(&hit, 1));
   for (std::size_t i = 0; i < s.actors.size(); ++i) {
-    s.hitActors(ray.origin, ray.direction, s.first_actor_id + static_cast<std::uint32_t>(i), shapeAt(s.actors[i], t),
-                ray.max_range, hit);
+    s.hitActors(ray.origin, ray.direction, s.first_actor_id + static_cast<std::uint32_t>(i),
+                shapeAt(s.actors[i], t), ray.max_range, hit);
   }
   return hit;
 }
@@ -438,9 +443,11 @@ void Scene::intersect(std::span<const RayQuery> rays, std::span<const ActorShape
     rtcIntersect1(s.scene, &ctx.embree, &rh);
     std::optional<RayHit>& hit = hits[i];
     hit.reset();
-    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) hit = s.hitOf(rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.ray.tfar);
+    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID)
+      hit = s.hitOf(rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.ray.tfar);
     for (std::size_t a = 0; a < actors.size(); ++a) {
-      s.hitActors(q.origin, q.direction, s.first_actor_id + static_cast<std::uint32_t>(a), actors[a], q.max_range, hit);
+      s.hitActors(q.origin, q.direction, s.first_actor_id + static_cast<std::uint32_t>(a), actors[a],
+                  q.max_range, hit);
     }
   }
 }
@@ -475,17 +482,20 @@ NearestObstacle Scene::nearest(const Vec3& p, double search_radius, TimeNs t) co
   return st.best;
 }
 
-BodyContact Scene::bodyClearance(const std::vector<Sphere>& body_spheres, TimeNs t, double search_radius) const {
+BodyContact Scene::bodyClearance(const std::vector<Sphere>& body_spheres, TimeNs t,
+                                 double search_radius) const {
   BodyContact contact;
   for (std::size_t i = 0; i < body_spheres.size(); ++i) {
     const Sphere& sphere = body_spheres[i];
-    if (!(sphere.radius >= 0.0)) throw std::invalid_argument("Scene::bodyClearance: sphere radius must be >= 0");
+    if (!(sphere.radius >= 0.0))
+      throw std::invalid_argument("Scene::bodyClearance: sphere radius must be >= 0");
     // Only an obstacle nearer than (best clearance + radius) can improve the answer.
     const double radius = std::max(0.0, std::min(search_radius, contact.clearance + sphere.radius));
     const NearestObstacle n = nearest(sphere.center, radius, t);
     if (!std::isfinite(n.distance)) continue;
     const double clearance = n.distance - sphere.radius;
-    if (clearance < contact.clearance) contact = {clearance, n.point, n.kind, n.object_id, static_cast<int>(i)};
+    if (clearance < contact.clearance)
+      contact = {clearance, n.point, n.kind, n.object_id, static_cast<int>(i)};
   }
   return contact;
 }

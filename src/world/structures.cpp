@@ -16,8 +16,8 @@ namespace {
 
 void requireOnTerrain(const GenerationContext& ctx, const Vec2& xy, const std::string& what) {
   if (!ctx.terrain.contains(xy)) {
-    throw std::invalid_argument("world: " + what + " at (" + std::to_string(xy.x()) + ", " + std::to_string(xy.y()) +
-                                ") lies outside the terrain");
+    throw std::invalid_argument("world: " + what + " at (" + std::to_string(xy.x()) + ", " +
+                                std::to_string(xy.y()) + ") lies outside the terrain");
   }
 }
 
@@ -38,8 +38,8 @@ Span spanOnTerrain(const GenerationContext& ctx, const Vec2& from, const Vec2& t
 TriangleMesh icosphere() {
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
   TriangleMesh m;
-  const Vec3 base[12] = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                         {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  const Vec3 base[12] = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
+                         {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
   for (const Vec3& v : base) m.vertices.push_back(v.normalized().cast<float>());
   const std::uint32_t faces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                                       {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
@@ -127,7 +127,8 @@ void addBarrier(const GenerationContext& ctx, const BarrierSpec& b) {
     rope.reflectivity = static_cast<float>(b.steel_reflectivity);
     for (int i = 0; i < posts; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      rope.points.push_back({lift(foot[k], ground[k] + share * (b.height_m - 0.1)).cast<float>(), static_cast<float>(rope_r)});
+      rope.points.push_back(
+          {lift(foot[k], ground[k] + share * (b.height_m - 0.1)).cast<float>(), static_cast<float>(rope_r)});
     }
     w.curves.push_back(std::move(rope));
   }
@@ -136,7 +137,8 @@ void addBarrier(const GenerationContext& ctx, const BarrierSpec& b) {
     for (int i = 0; i < posts; ++i) {
       const auto k = static_cast<std::size_t>(i);
       const Vec2 anchor = foot[k] + ctx.terrain.uphill() * b.anchor_distance_m;
-      w.curves.push_back(rod(ObjectKind::WireRope, b.steel_reflectivity, lift(foot[k], ground[k] + b.height_m - 0.1),
+      w.curves.push_back(rod(ObjectKind::WireRope, b.steel_reflectivity,
+                             lift(foot[k], ground[k] + b.height_m - 0.1),
                              lift(anchor, ctx.terrain.height(anchor) - 0.05), rope_r));
     }
   }
@@ -209,9 +211,12 @@ void addScaffold(const GenerationContext& ctx, const ScaffoldSpec& s) {
   for (double z = base + s.lift_m; z < top - 0.3; z += s.lift_m) levels.push_back(z);
   levels.push_back(top);
   World& w = ctx.world;
-  auto add = [&](const Vec3& a, const Vec3& b) { w.curves.push_back(rod(ObjectKind::ScaffoldRod, s.reflectivity, a, b, r)); };
+  auto add = [&](const Vec3& a, const Vec3& b) {
+    w.curves.push_back(rod(ObjectKind::ScaffoldRod, s.reflectivity, a, b, r));
+  };
   for (int i = 0; i <= bays_x; ++i) {
-    for (int j = 0; j <= bays_y; ++j) add(lift(foot(i, j), ctx.terrain.height(foot(i, j)) - 0.05), lift(foot(i, j), top));
+    for (int j = 0; j <= bays_y; ++j)
+      add(lift(foot(i, j), ctx.terrain.height(foot(i, j)) - 0.05), lift(foot(i, j), top));
   }
   for (const double z : levels) {
     for (int j = 0; j <= bays_y; ++j) add(lift(foot(0, j), z), lift(foot(bays_x, j), z));
@@ -243,7 +248,8 @@ void addBox(const GenerationContext& ctx, const BoxSpec& b) {
   TriangleMesh mesh;
   mesh.kind = ObjectKind::Box;
   mesh.reflectivity = static_cast<float>(b.reflectivity);
-  appendBox(mesh, lift(b.position, 0.5 * (bottom + top)), Vec3(0.5 * b.size_m.x(), 0.5 * b.size_m.y(), 0.5 * (top - bottom)), b.yaw);
+  appendBox(mesh, lift(b.position, 0.5 * (bottom + top)),
+            Vec3(0.5 * b.size_m.x(), 0.5 * b.size_m.y(), 0.5 * (top - bottom)), b.yaw);
   ctx.world.meshes.push_back(std::move(mesh));
 }
 
@@ -261,11 +267,13 @@ void addStairs(const GenerationContext& ctx, const StairsSpec& s) {
     const Vec2 center = start + dir * ((i + 0.5) * tread);
     double lo = std::numeric_limits<double>::infinity();
     for (const double a : {-0.5, 0.5}) {
-      for (const double c : {-0.5, 0.5}) lo = std::min(lo, ctx.terrain.height(center + dir * (a * tread) + side * (c * s.width_m)));
+      for (const double c : {-0.5, 0.5})
+        lo = std::min(lo, ctx.terrain.height(center + dir * (a * tread) + side * (c * s.width_m)));
     }
     const double top = ctx.terrain.height(center) + 0.08;
     const double bottom = lo - 0.15;
-    appendBox(mesh, lift(center, 0.5 * (top + bottom)), Vec3(0.5 * tread, 0.5 * s.width_m, 0.5 * (top - bottom)), yaw);
+    appendBox(mesh, lift(center, 0.5 * (top + bottom)),
+              Vec3(0.5 * tread, 0.5 * s.width_m, 0.5 * (top - bottom)), yaw);
     step_tops.push_back(lift(center, top));
   }
   ctx.world.meshes.push_back(std::move(mesh));
@@ -282,7 +290,8 @@ void addStairs(const GenerationContext& ctx, const StairsSpec& s) {
     const auto k = std::min(step_tops.size() - 1, static_cast<std::size_t>(u * static_cast<double>(steps)));
     const Vec2 xy = start + dir * (u * length) + offset;
     const double top = step_tops[k].z() + kRailHeight;
-    ctx.world.curves.push_back(rod(ObjectKind::Stairs, s.reflectivity, lift(xy, ctx.terrain.height(xy) - 0.1), lift(xy, top), kRailRadius));
+    ctx.world.curves.push_back(rod(ObjectKind::Stairs, s.reflectivity, lift(xy, ctx.terrain.height(xy) - 0.1),
+                                   lift(xy, top), kRailRadius));
     rail.points.push_back({lift(xy, top).cast<float>(), static_cast<float>(kRailRadius)});
   }
   ctx.world.curves.push_back(std::move(rail));

@@ -13,7 +13,8 @@ double valueNoise(std::uint64_t seed, double x, double y) {
   const double fx = std::floor(x), fy = std::floor(y);
   const auto ix = static_cast<std::int64_t>(fx), iy = static_cast<std::int64_t>(fy);
   auto lattice = [&](std::int64_t i, std::int64_t j) {
-    return 2.0 * unitFromHash(hashOf(seed, static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j))) - 1.0;
+    return 2.0 * unitFromHash(hashOf(seed, static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j))) -
+           1.0;
   };
   auto smooth = [](double u) { return u * u * (3.0 - 2.0 * u); };
   const double u = smooth(x - fx), v = smooth(y - fy);
@@ -25,7 +26,9 @@ double valueNoise(std::uint64_t seed, double x, double y) {
 }  // namespace
 
 TerrainField::TerrainField(const TerrainSpec& spec, std::uint64_t seed)
-    : spec_(spec), seed_(hashOf(seed, 0x7E44A1Dull)), uphill_(std::cos(spec.rise_direction), std::sin(spec.rise_direction)) {
+    : spec_(spec),
+      seed_(hashOf(seed, 0x7E44A1Dull)),
+      uphill_(std::cos(spec.rise_direction), std::sin(spec.rise_direction)) {
   const Vec2 extent = spec_.max_xy - spec_.min_xy;
   nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / spec_.cell_m)));
   ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / spec_.cell_m)));
@@ -34,7 +37,8 @@ TerrainField::TerrainField(const TerrainSpec& spec, std::uint64_t seed)
   heights_.resize(static_cast<std::size_t>(nx_ + 1) * static_cast<std::size_t>(ny_ + 1));
   for (int j = 0; j <= ny_; ++j) {
     for (int i = 0; i <= nx_; ++i) {
-      heights_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_ + 1) + static_cast<std::size_t>(i)] =
+      heights_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_ + 1) +
+               static_cast<std::size_t>(i)] =
           static_cast<float>(surface(spec_.min_xy.x() + i * dx_, spec_.min_xy.y() + j * dy_));
     }
   }
@@ -44,7 +48,8 @@ double TerrainField::surface(double x, double y) const {
   const double plane = std::tan(spec_.inclination) * (x * uphill_.x() + y * uphill_.y());
   // Two octaves, scaled so that the bumps stay within +-roughness.
   const double w = spec_.roughness_wavelength_m;
-  const double bumps = (valueNoise(seed_, x / w, y / w) + 0.5 * valueNoise(seed_ + 1, 2.3 * x / w, 2.3 * y / w)) / 1.5;
+  const double bumps =
+      (valueNoise(seed_, x / w, y / w) + 0.5 * valueNoise(seed_ + 1, 2.3 * x / w, 2.3 * y / w)) / 1.5;
   return plane + spec_.roughness_m * bumps;
 }
 
@@ -59,8 +64,8 @@ double TerrainField::height(double x, double y) const {
   const int j = std::min(static_cast<int>(gy), ny_ - 1);
   const double fx = gx - i, fy = gy - j;
   auto h = [&](int di, int dj) {
-    return static_cast<double>(
-        heights_[static_cast<std::size_t>(j + dj) * static_cast<std::size_t>(nx_ + 1) + static_cast<std::size_t>(i + di)]);
+    return static_cast<double>(heights_[static_cast<std::size_t>(j + dj) * static_cast<std::size_t>(nx_ + 1) +
+                                        static_cast<std::size_t>(i + di)]);
   };
   // Each cell is split along its (0, 0)-(1, 1) diagonal, as in mesh().
   if (fx >= fy) return h(0, 0) + fx * (h(1, 0) - h(0, 0)) + fy * (h(1, 1) - h(1, 0));
@@ -74,8 +79,10 @@ TriangleMesh TerrainField::mesh() const {
   m.vertices.reserve(heights_.size());
   for (int j = 0; j <= ny_; ++j) {
     for (int i = 0; i <= nx_; ++i) {
-      m.vertices.emplace_back(static_cast<float>(spec_.min_xy.x() + i * dx_), static_cast<float>(spec_.min_xy.y() + j * dy_),
-                              heights_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_ + 1) + static_cast<std::size_t>(i)]);
+      m.vertices.emplace_back(static_cast<float>(spec_.min_xy.x() + i * dx_),
+                              static_cast<float>(spec_.min_xy.y() + j * dy_),
+                              heights_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_ + 1) +
+                                       static_cast<std::size_t>(i)]);
     }
   }
   auto index = [&](int i, int j) { return static_cast<std::uint32_t>(j * (nx_ + 1) + i); };

@@ -44,7 +44,8 @@ class TreeBuilder {
     const double wander = seed.level == 0 ? 0.04 : 0.18;
     const double rise = seed.level == 0 ? 0.0 : 0.08;
     for (int i = 0; i < seed.segments; ++i) {
-      dir = (dir + wander * Vec3(rng.normal(), rng.normal(), rng.normal()) + rise * Vec3::UnitZ()).normalized();
+      dir =
+          (dir + wander * Vec3(rng.normal(), rng.normal(), rng.normal()) + rise * Vec3::UnitZ()).normalized();
       points.push_back(points.back() + dir * step);
     }
     auto radius_at = [&](double u) { return seed.base_radius + u * (seed.tip_radius - seed.base_radius); };
@@ -56,7 +57,9 @@ class TreeBuilder {
       const bool thin = 2.0 * r < ctx_.spec.thin_branch_diameter_m && seed.level > 0;
       const double margin = (thin ? ctx_.spec.thin_margin_m : ctx_.spec.route_margin_m) + r;
       if (!ctx_.route.clear(points[i], points[i + 1], margin)) break;
-      if (seed.level > 0 && points[i + 1].z() < ctx_.terrain.height(points[i + 1].x(), points[i + 1].y()) + 0.1) break;
+      if (seed.level > 0 &&
+          points[i + 1].z() < ctx_.terrain.height(points[i + 1].x(), points[i + 1].y()) + 0.1)
+        break;
       ++kept;
     }
     if (kept == 0) return;
@@ -64,7 +67,8 @@ class TreeBuilder {
     curve.kind = seed.level == 0 ? ObjectKind::Trunk : ObjectKind::Branch;
     curve.reflectivity = static_cast<float>(trees_.reflectivity);
     for (std::size_t i = 0; i <= kept; ++i) {
-      curve.points.push_back({points[i].cast<float>(), static_cast<float>(radius_at(static_cast<double>(i) / seed.segments))});
+      curve.points.push_back(
+          {points[i].cast<float>(), static_cast<float>(radius_at(static_cast<double>(i) / seed.segments))});
     }
     ctx_.world.curves.push_back(std::move(curve));
     const double kept_share = static_cast<double>(kept) / seed.segments;
@@ -98,13 +102,15 @@ class TreeBuilder {
                            std::sin(elevation)};
         child.length = seed.length * rng.uniform(0.18, 0.32) * (1.0 - 0.4 * u);
       } else {
-        const Vec3 axis = Eigen::AngleAxisd(rng.uniform(0.0, 2.0 * kPi), parent_dir) * perpendicularTo(parent_dir);
+        const Vec3 axis =
+            Eigen::AngleAxisd(rng.uniform(0.0, 2.0 * kPi), parent_dir) * perpendicularTo(parent_dir);
         child.direction = Eigen::AngleAxisd(degToRad(rng.uniform(30.0, 65.0)), axis) * parent_dir;
         child.length = seed.length * rng.uniform(0.35, 0.55);
       }
       const double min_radius = 0.5 * trees_.min_branch_diameter_m;
       child.base_radius = std::max(min_radius, 0.6 * radius_at(u));
-      child.tip_radius = child.level == trees_.branch_levels ? min_radius : std::max(min_radius, 0.45 * child.base_radius);
+      child.tip_radius =
+          child.level == trees_.branch_levels ? min_radius : std::max(min_radius, 0.45 * child.base_radius);
       child.segments = std::max(2, 5 - child.level);
       grow(child, rng);
     }
@@ -152,7 +158,8 @@ void addVine(const GenerationContext& ctx, const VineAnchor& anchor, Rng& rng) {
   Curve curve;
   curve.kind = ObjectKind::Vine;
   curve.reflectivity = static_cast<float>(v.reflectivity);
-  for (std::size_t i = 0; i <= kept; ++i) curve.points.push_back({points[i].cast<float>(), static_cast<float>(0.5 * v.diameter_m)});
+  for (std::size_t i = 0; i <= kept; ++i)
+    curve.points.push_back({points[i].cast<float>(), static_cast<float>(0.5 * v.diameter_m)});
   ctx.world.curves.push_back(std::move(curve));
 }
 
@@ -175,7 +182,9 @@ void addVegetation(const GenerationContext& ctx, Rng rng) {
     const double diameter = placement.uniform(trees.trunk_diameter_m.min, trees.trunk_diameter_m.max);
     const std::uint64_t shape_seed = placement.next();
     if (ctx.keep_out.blocks(xy, 0.5 * diameter)) continue;
-    if (std::any_of(trunks.begin(), trunks.end(), [&](const Vec2& t) { return (t - xy).norm() < trees.min_spacing_m; })) continue;
+    if (std::any_of(trunks.begin(), trunks.end(),
+                    [&](const Vec2& t) { return (t - xy).norm() < trees.min_spacing_m; }))
+      continue;
     const double ground = ctx.terrain.height(xy);
     const Vec3 base = lift(xy, ground - 0.3);
     const Vec3 top = lift(xy, ground + height);

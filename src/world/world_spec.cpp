@@ -50,7 +50,8 @@ TerrainSpec readTerrain(const ConfigNode& n) {
   n.read("cell_m", t.cell_m, Range::closed(0.1, 5.0));
   readReflectivity(n, "reflectivity", t.reflectivity);
   const Vec2 cells = (t.max_xy - t.min_xy) / t.cell_m;
-  if (cells.x() * cells.y() > 4e6) n.fail("cell_m", "the heightfield would exceed 4 million cells; use larger cells");
+  if (cells.x() * cells.y() > 4e6)
+    n.fail("cell_m", "the heightfield would exceed 4 million cells; use larger cells");
   return t;
 }
 
@@ -135,7 +136,8 @@ NetPanelSpec readNetPanel(const ConfigNode& n) {
   n.read("origin", p.origin, coord);
   n.read("edge_u", p.edge_u, coord);
   n.read("edge_v", p.edge_v, coord);
-  if (p.edge_u.cross(p.edge_v).norm() < 1e-3) n.fail("edge_v", "edge_u and edge_v must span a panel (not parallel)");
+  if (p.edge_u.cross(p.edge_v).norm() < 1e-3)
+    n.fail("edge_v", "edge_u and edge_v must span a panel (not parallel)");
   n.read("return_probability", p.return_probability, Range{0.0, 1.0, true, false});
   readReflectivity(n, "reflectivity", p.reflectivity);
   return p;

@@ -46,8 +46,8 @@ struct Sample {
 }  // namespace
 
 TEST(Config, ReadsValuesAndKeepsDefaultsForAbsentKeys) {
-  const auto root = ConfigNode::fromString("probability: {p_hit: 0.9}\nmode: hover\noffset: [0.1, -0.2, 0.3]\n",
-                                           "sample.yaml");
+  const auto root = ConfigNode::fromString(
+      "probability: {p_hit: 0.9}\nmode: hover\noffset: [0.1, -0.2, 0.3]\n", "sample.yaml");
   const Sample s = Sample::load(root);
   EXPECT_DOUBLE_EQ(s.p_hit, 0.9);
   EXPECT_EQ(s.steps, 3);
@@ -75,8 +75,9 @@ TEST(Config, WrongTypeNamesExpectedType) {
                     {"enabled", "expected true or false"});
   expectConfigError([] { Sample::load(ConfigNode::fromString("probability: 5\n", "a.yaml")); },
                     {"probability", "expected a mapping"});
-  expectConfigError([] { Sample::load(ConfigNode::fromString("probability: {}\noffset: [1, 2]\n", "a.yaml")); },
-                    {"offset", "expected a list of 3 numbers"});
+  expectConfigError(
+      [] { Sample::load(ConfigNode::fromString("probability: {}\noffset: [1, 2]\n", "a.yaml")); },
+      {"offset", "expected a list of 3 numbers"});
 }
 
 TEST(Config, OutOfRangeNamesTheAllowedInterval) {
@@ -109,7 +110,8 @@ TEST(Config, MalformedYamlNamesTheFile) {
 }
 
 TEST(Config, ChildListsReportTheirIndex) {
-  const auto root = ConfigNode::fromString("segments:\n  - {duration: 1}\n  - {durration: 2}\n", "pilot.yaml");
+  const auto root =
+      ConfigNode::fromString("segments:\n  - {duration: 1}\n  - {durration: 2}\n", "pilot.yaml");
   const auto items = root.childList("segments");
   ASSERT_EQ(items.size(), 2u);
   for (const auto& item : items) {
@@ -142,13 +144,16 @@ TEST(Config, AChildReadByTwoOwnersCountsBothOwnersKeys) {
 TEST(Config, PointListsAreCheckedPerItem) {
   const auto root = ConfigNode::fromString("targets: [[0, 0, 1], [5, 1]]\n", "s.yaml");
   std::vector<slopenav::Vec3> targets;
-  expectConfigError([&] { root.read("targets", targets, Range::any()); }, {"s.yaml", "targets[1]", "3 numbers"});
+  expectConfigError([&] { root.read("targets", targets, Range::any()); },
+                    {"s.yaml", "targets[1]", "3 numbers"});
   const auto far = ConfigNode::fromString("targets: [[0, 0, 1e9]]\n", "s.yaml");
-  expectConfigError([&] { far.read("targets", targets, Range::closed(-1e4, 1e4)); }, {"targets[0]", "got 1e9"});
+  expectConfigError([&] { far.read("targets", targets, Range::closed(-1e4, 1e4)); },
+                    {"targets[0]", "got 1e9"});
 }
 
 TEST(Config, PosesReadPositionAndRollPitchYaw) {
-  const auto root = ConfigNode::fromString("mount: {position_m: [0, 0, 0.1], rpy_deg: [0, 0, 90]}\nbare: {}\n", "x.yaml");
+  const auto root =
+      ConfigNode::fromString("mount: {position_m: [0, 0, 0.1], rpy_deg: [0, 0, 90]}\nbare: {}\n", "x.yaml");
   slopenav::Pose pose;
   root.child("mount").readPose(pose, Range::closed(-1, 1));
   EXPECT_TRUE(pose.apply(slopenav::Vec3::UnitX()).isApprox(slopenav::Vec3(0, 1, 0.1), 1e-12));

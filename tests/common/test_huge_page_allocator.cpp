@@ -1,9 +1,9 @@
-#include "slopenav/common/huge_page_allocator.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <numeric>
+
+#include "slopenav/common/huge_page_allocator.hpp"
 
 namespace slopenav {
 namespace {
@@ -41,7 +41,8 @@ TEST(HugePageAllocator, SmallArraysAreOrdinaryAlignedAllocations) {
 
 TEST(HugePageAllocator, AnImpossibleSizeThrowsInsteadOfWrapping) {
   HugePageAllocator<std::uint64_t> allocator;
-  EXPECT_THROW(static_cast<void>(allocator.allocate(static_cast<std::size_t>(-1) / 4)), std::bad_array_new_length);
+  EXPECT_THROW(static_cast<void>(allocator.allocate(static_cast<std::size_t>(-1) / 4)),
+               std::bad_array_new_length);
   EXPECT_THROW(static_cast<void>(allocator.allocate(static_cast<std::size_t>(1) << 60)), std::bad_alloc);
   // A byte count just below the largest size_t, which rounding up to 2 MiB would wrap to a tiny one.
   EXPECT_THROW(static_cast<void>(huge_pages::allocate(static_cast<std::size_t>(-1) - 16)), std::bad_alloc);

@@ -1,14 +1,14 @@
-#include "slopenav/common/task_team.hpp"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
-#include <string>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
+
+#include "slopenav/common/task_team.hpp"
 
 #if defined(__linux__)
 #include <sched.h>

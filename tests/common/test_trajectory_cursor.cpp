@@ -27,7 +27,8 @@ TEST(TrajectoryCursor, MatchesPoseAtBitForBit) {
   // Increasing times (the usual firing order), then random ones, including both ends.
   std::vector<TimeNs> times;
   for (TimeNs s = 0; s < t + 3'000'000; s += 170'001) times.push_back(s);
-  for (int i = 0; i < 300; ++i) times.push_back(static_cast<TimeNs>(rng.uniformIndex(static_cast<std::uint64_t>(t + 2'000'000))));
+  for (int i = 0; i < 300; ++i)
+    times.push_back(static_cast<TimeNs>(rng.uniformIndex(static_cast<std::uint64_t>(t + 2'000'000))));
   for (const TimeNs s : times) {
     const Pose expected = poseAt(trajectory, s);
     const Pose got = cursor.poseAt(s);

@@ -9,8 +9,9 @@ using namespace slopenav;
 
 TEST(Tum, RoundTripKeepsStampsAndPoses) {
   const auto file = std::filesystem::temp_directory_path() / "slopenav_test_tum.txt";
-  const std::vector<StampedPose> poses{{1'234'567'891, {Vec3(1, -2, 3.5), yawRotation(0.3)}},
-                                       {2'000'000'000, {Vec3(0.000001, 0, 0), Quat(Eigen::AngleAxisd(1.0, Vec3(1, 1, 0).normalized()))}}};
+  const std::vector<StampedPose> poses{
+      {1'234'567'891, {Vec3(1, -2, 3.5), yawRotation(0.3)}},
+      {2'000'000'000, {Vec3(0.000001, 0, 0), Quat(Eigen::AngleAxisd(1.0, Vec3(1, 1, 0).normalized()))}}};
   writeTum(file, poses);
   const auto back = readTum(file);
   ASSERT_EQ(back.size(), poses.size());

@@ -23,7 +23,8 @@ std::set<Key> bruteForceCells(const Vec3& a, const Vec3& b, double res) {
   for (int i = lo.x(); i <= hi.x(); ++i)
     for (int j = lo.y(); j <= hi.y(); ++j)
       for (int k = lo.z(); k <= hi.z(); ++k) {
-        const Vec3 bmin = Vec3(i, j, k) * res + Vec3::Constant(eps), bmax = Vec3(i + 1, j + 1, k + 1) * res - Vec3::Constant(eps);
+        const Vec3 bmin = Vec3(i, j, k) * res + Vec3::Constant(eps),
+                   bmax = Vec3(i + 1, j + 1, k + 1) * res - Vec3::Constant(eps);
         double t0 = 0.0, t1 = 1.0;
         bool hit = true;
         for (int ax = 0; ax < 3 && hit; ++ax) {
@@ -59,7 +60,8 @@ TEST(VoxelTraversal, MatchesBruteForceOnRandomSegments) {
     ASSERT_EQ(visited.front(), cellIndexOf(a, res));
     ASSERT_EQ(visited.back(), cellIndexOf(b, res));
     // Consecutive cells are face neighbours: the walk never jumps.
-    for (std::size_t i = 1; i < visited.size(); ++i) ASSERT_EQ((visited[i] - visited[i - 1]).cwiseAbs().sum(), 1);
+    for (std::size_t i = 1; i < visited.size(); ++i)
+      ASSERT_EQ((visited[i] - visited[i - 1]).cwiseAbs().sum(), 1);
     std::set<Key> got;
     for (const auto& c : visited) got.emplace(c.x(), c.y(), c.z());
     ASSERT_EQ(got.size(), visited.size()) << "a cell was visited twice";
@@ -73,10 +75,12 @@ TEST(VoxelTraversal, MatchesBruteForceOnRandomSegments) {
 
 TEST(VoxelTraversal, AxisAlignedAndDegenerateSegmentsTerminate) {
   int n = 0;
-  traverseSegment(Vec3(0.05, 0.05, 0.05), Vec3(0.95, 0.05, 0.05), 0.1, [&](const Vec3i&) { return ++n, true; });
+  traverseSegment(Vec3(0.05, 0.05, 0.05), Vec3(0.95, 0.05, 0.05), 0.1,
+                  [&](const Vec3i&) { return ++n, true; });
   EXPECT_EQ(n, 10);
   n = 0;
-  traverseSegment(Vec3(0.05, 0.05, 0.05), Vec3(0.05, 0.05, 0.05), 0.1, [&](const Vec3i&) { return ++n, true; });
+  traverseSegment(Vec3(0.05, 0.05, 0.05), Vec3(0.05, 0.05, 0.05), 0.1,
+                  [&](const Vec3i&) { return ++n, true; });
   EXPECT_EQ(n, 1);
   // A 10 km segment is bounded by its cell count, and early stop works.
   n = 0;
@@ -97,10 +101,12 @@ TEST(VoxelTraversal, ABoundaryCrossedByADenormalStepIsStillWalkedCellByCell) {
   ASSERT_EQ(visited.size(), 11u);
   EXPECT_EQ(visited.front(), Vec3i(-1, 0, 0));
   EXPECT_EQ(visited.back(), Vec3i(0, 9, 0));
-  for (std::size_t i = 1; i < visited.size(); ++i) EXPECT_EQ((visited[i] - visited[i - 1]).cwiseAbs().sum(), 1);
+  for (std::size_t i = 1; i < visited.size(); ++i)
+    EXPECT_EQ((visited[i] - visited[i - 1]).cwiseAbs().sum(), 1);
   // The x boundary is crossed half-way, where y crosses its boundary at 0.5 m (which of the two
   // comes first is a tie within rounding).
-  const auto before_x_step = std::count_if(visited.begin(), visited.end(), [](const Vec3i& c) { return c.x() == -1; });
+  const auto before_x_step =
+      std::count_if(visited.begin(), visited.end(), [](const Vec3i& c) { return c.x() == -1; });
   EXPECT_GE(before_x_step, 5);
   EXPECT_LE(before_x_step, 6);
 }

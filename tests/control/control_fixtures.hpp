@@ -57,7 +57,8 @@ struct LaggedVehicle {
     jerk.head<2>() += (command.jerk_setpoint.head<2>() - jerk.head<2>()) * rate_gain;
     Vec3 a_next = state.acceleration;
     a_next.head<2>() += jerk.head<2>() * dt;
-    a_next.z() += (command.acceleration_setpoint.z() - state.acceleration.z()) * (1.0 - std::exp(-dt / thrust_lag));
+    a_next.z() +=
+        (command.acceleration_setpoint.z() - state.acceleration.z()) * (1.0 - std::exp(-dt / thrust_lag));
     state.position += state.velocity * dt + (2.0 * state.acceleration + a_next) * dt * dt / 6.0;
     state.velocity += 0.5 * (state.acceleration + a_next) * dt;
     state.acceleration = a_next;

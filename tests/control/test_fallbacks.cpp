@@ -1,14 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <limits>
 #include <set>
 #include <string>
-#include <limits>
 
 #include "control_fixtures.hpp"
+#include "slopenav/common/rng.hpp"
 #include "slopenav/control/braking_profile.hpp"
 #include "slopenav/control/mpc_controller.hpp"
-#include "slopenav/common/rng.hpp"
 
 namespace slopenav::control {
 namespace {
@@ -99,8 +99,9 @@ Outcome flyFallback(const ControllerConfig& config, const Call& call) {
   // Track first so that a last valid corridor exists, speeding up to about 3 m/s.
   for (int tick = 0; tick < 200; ++tick) {
     const TimeNs now = fromSeconds(tick * kTick);
-    const Command& cmd = mpc.track(odometryOf(vehicle.state, now),
-                                   straightPath(Vec3(0, 0, 1), Vec3(40, 0, 1), 3.0, now), corridor_at(now), now);
+    const Command& cmd =
+        mpc.track(odometryOf(vehicle.state, now), straightPath(Vec3(0, 0, 1), Vec3(40, 0, 1), 3.0, now),
+                  corridor_at(now), now);
     EXPECT_EQ(cmd.mode, CommandMode::Tracking);
     vehicle.step(cmd, kTick);
   }
@@ -124,7 +125,7 @@ void expectBrakes(const Outcome& o, FallbackCause cause, CommandMode mode) {
   EXPECT_EQ(o.cause, cause) << toString(o.cause);
   EXPECT_EQ(o.mode, mode) << toString(o.mode);
   EXPECT_TRUE(o.bounded);
-  EXPECT_LT(o.peak_speed, 3.3);   // it never speeds up
+  EXPECT_LT(o.peak_speed, 3.3);    // it never speeds up
   EXPECT_LT(o.final_speed, 0.02);  // and comes to a stop
 }
 
@@ -140,73 +141,83 @@ msgs::Corridor corridorAt(TimeNs now) { return boxCorridor(Vec3(-20, -5, 0), Vec
 
 TEST(Fallbacks, StaleOdometryBrakesInTheLastValidCorridor) {
   const ControllerConfig config;
-  const Outcome o = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
-    // The estimate is fresh enough to brake from, but 0.1 s old: beyond the 0.05 s timeout.
-    return mpc.track(odometryOf(s, now - fromSeconds(0.1)), pathAt(now), corridorAt(now), now);
-  });
+  const Outcome o =
+      flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+        // The estimate is fresh enough to brake from, but 0.1 s old: beyond the 0.05 s timeout.
+        return mpc.track(odometryOf(s, now - fromSeconds(0.1)), pathAt(now), corridorAt(now), now);
+      });
   expectBrakes(o, FallbackCause::StaleOdometry, CommandMode::BrakeInCorridor);
 }
 
 TEST(Fallbacks, StalePathOrCorridorBrakes) {
   const ControllerConfig config;
-  const Outcome path = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
-    return mpc.track(odometryOf(s, now), pathAt(now - fromSeconds(0.5)), corridorAt(now), now);
-  });
+  const Outcome path =
+      flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+        return mpc.track(odometryOf(s, now), pathAt(now - fromSeconds(0.5)), corridorAt(now), now);
+      });
   expectBrakes(path, FallbackCause::StalePlan, CommandMode::BrakeInCorridor);
-  const Outcome corridor = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
-    return mpc.track(odometryOf(s, now), pathAt(now), corridorAt(now - fromSeconds(0.5)), now);
-  });
+  const Outcome corridor =
+      flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+        return mpc.track(odometryOf(s, now), pathAt(now), corridorAt(now - fromSeconds(0.5)), now);
+      });
   expectBrakes(corridor, FallbackCause::StalePlan, CommandMode::BrakeInCorridor);
 }
 
 TEST(Fallbacks, CorridorFailureBrakesInTheLastValidCorridor) {
   const ControllerConfig config;
-  const Outcome empty = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
-    msgs::Corridor none;
-    none.stamp = now;
-    return mpc.track(odometryOf(s, now), pathAt(now), none, now);
-  });
+  const Outcome empty =
+      flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+        msgs::Corridor none;
+        none.stamp = now;
+        return mpc.track(odometryOf(s, now), pathAt(now), none, now);
+      });
   expectBrakes(empty, FallbackCause::CorridorFailure, CommandMode::BrakeInCorridor);
-  const Outcome nan_face = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
-    auto c = corridorAt(now);
-    c.faces[2].offset = kNaN;
-    return mpc.track(odometryOf(s, now), pathAt(now), c, now);
-  });
+  const Outcome nan_face =
+      flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+        auto c = corridorAt(now);
+        c.faces[2].offset = kNaN;
+        return mpc.track(odometryOf(s, now), pathAt(now), c, now);
+      });
   expectBrakes(nan_face, FallbackCause::CorridorFailure, CommandMode::BrakeInCorridor);
 }
 
 TEST(Fallbacks, InvalidPathBrakes) {
   const ControllerConfig config;
-  const Outcome o = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
-    auto p = pathAt(now);
-    p.points[1].y() = kNaN;
-    return mpc.track(odometryOf(s, now), p, corridorAt(now), now);
-  });
+  const Outcome o =
+      flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+        auto p = pathAt(now);
+        p.points[1].y() = kNaN;
+        return mpc.track(odometryOf(s, now), p, corridorAt(now), now);
+      });
   expectBrakes(o, FallbackCause::InvalidPath, CommandMode::BrakeInCorridor);
-  const Outcome negative = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
-    auto p = pathAt(now);
-    p.reference_speed = -1.0;
-    return mpc.track(odometryOf(s, now), p, corridorAt(now), now);
-  });
+  const Outcome negative =
+      flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+        auto p = pathAt(now);
+        p.reference_speed = -1.0;
+        return mpc.track(odometryOf(s, now), p, corridorAt(now), now);
+      });
   expectBrakes(negative, FallbackCause::InvalidPath, CommandMode::BrakeInCorridor);
 }
 
 TEST(Fallbacks, CallerDetectedCausesBrakeInTheGivenCorridor) {
   const ControllerConfig config;
-  for (FallbackCause cause : {FallbackCause::StaleMap, FallbackCause::InvalidJoystick, FallbackCause::CorridorFailure,
-                              FallbackCause::StaleJoystick, FallbackCause::LioDegenerate, FallbackCause::LioNotReady}) {
-    const Outcome o = flyFallback(config, [cause](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
-      return mpc.brake(odometryOf(s, now), mpc.lastValidCorridor(), cause, now);
-    });
+  for (FallbackCause cause :
+       {FallbackCause::StaleMap, FallbackCause::InvalidJoystick, FallbackCause::CorridorFailure,
+        FallbackCause::StaleJoystick, FallbackCause::LioDegenerate, FallbackCause::LioNotReady}) {
+    const Outcome o = flyFallback(
+        config, [cause](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+          return mpc.brake(odometryOf(s, now), mpc.lastValidCorridor(), cause, now);
+        });
     expectBrakes(o, cause, CommandMode::BrakeInCorridor);
   }
 }
 
 TEST(Fallbacks, WithoutACorridorTheJerkLimitedBrakeStops) {
   const ControllerConfig config;
-  const Outcome o = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
-    return mpc.brake(odometryOf(s, now), nullptr, FallbackCause::CorridorFailure, now);
-  });
+  const Outcome o =
+      flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+        return mpc.brake(odometryOf(s, now), nullptr, FallbackCause::CorridorFailure, now);
+      });
   expectBrakes(o, FallbackCause::CorridorFailure, CommandMode::BrakeJerkLimited);
 }
 
@@ -256,25 +267,29 @@ TEST(Fallbacks, ABrakeEpisodeKeepsOneHoldPoint) {
   // A pause beyond plan_timeout: a new episode, holding the new place.
   const Vec3 there(3, 2, 1);
   const TimeNs later = fromSeconds(1.0 + 2 * config.fallback.plan_timeout);
-  EXPECT_LT((mpc.brake(noisy(there, later), nullptr, FallbackCause::StaleMap, later).hold_point - there).norm(), 0.05);
+  EXPECT_LT(
+      (mpc.brake(noisy(there, later), nullptr, FallbackCause::StaleMap, later).hold_point - there).norm(),
+      0.05);
   // Tracking in between: a new episode as well.
   const TimeNs t1 = later + fromSeconds(kTick);
   const msgs::Odometry at_rest = odometryOf(KinematicState{here, Vec3::Zero(), Vec3::Zero()}, t1);
   ASSERT_EQ(mpc.track(at_rest, pathAt(t1), corridorAt(t1), t1).mode, CommandMode::Tracking);
   const TimeNs t2 = t1 + fromSeconds(kTick);
-  EXPECT_LT((mpc.brake(noisy(here, t2), nullptr, FallbackCause::StaleMap, t2).hold_point - here).norm(), 0.05);
+  EXPECT_LT((mpc.brake(noisy(here, t2), nullptr, FallbackCause::StaleMap, t2).hold_point - here).norm(),
+            0.05);
 }
 
 TEST(Fallbacks, InfeasibleQpBrakes) {
   // A corridor with no inside (x <= -1 and x >= 1): infeasible even when relaxed. The older valid
   // corridor differs, so the brake holds inside that one.
   const ControllerConfig config;
-  const Outcome o = flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
-    msgs::Corridor c = corridorAt(now);
-    c.faces.push_back({Vec3(1, 0, 0), -1.0});
-    c.faces.push_back({Vec3(-1, 0, 0), -1.0});
-    return mpc.track(odometryOf(s, now), pathAt(now), c, now);
-  });
+  const Outcome o =
+      flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+        msgs::Corridor c = corridorAt(now);
+        c.faces.push_back({Vec3(1, 0, 0), -1.0});
+        c.faces.push_back({Vec3(-1, 0, 0), -1.0});
+        return mpc.track(odometryOf(s, now), pathAt(now), c, now);
+      });
   expectBrakes(o, FallbackCause::QpInfeasible, CommandMode::BrakeInCorridor);
 }
 

@@ -66,7 +66,8 @@ TEST(MpcController, PredictionsRespectEveryBoundAndCorridorRow) {
     EXPECT_LT(worstViolation(cmd, config.mpc, corridor), 1e-6) << "trial " << trial;
     double closest = -1e9;
     for (int n = 1; n <= config.mpc.horizon_steps; ++n) {
-      for (const auto& f : corridor.faces) closest = std::max(closest, f.signedDistance(cmd.predicted[static_cast<std::size_t>(n)].position));
+      for (const auto& f : corridor.faces)
+        closest = std::max(closest, f.signedDistance(cmd.predicted[static_cast<std::size_t>(n)].position));
     }
     if (closest > -1e-3) ++with_active_face;
   }
@@ -96,7 +97,8 @@ TEST(MpcController, TracksAStraightReferenceAndStopsAtItsEnd) {
   // Cruises steadily in the middle of the run. The references advance at v_r = 1.5 m/s from the
   // drone's own closest point, and the terminal-velocity weight of eq. 11 holds the cruise a
   // little below v_r (1.29 m/s with the field weights).
-  for (int tick = 200; tick < 300; ++tick) EXPECT_NEAR(speeds[static_cast<std::size_t>(tick)], 1.29, 0.05) << tick;
+  for (int tick = 200; tick < 300; ++tick)
+    EXPECT_NEAR(speeds[static_cast<std::size_t>(tick)], 1.29, 0.05) << tick;
   // ... and holds at the end of P.
   EXPECT_LT((vehicle.state.position - end).norm(), 0.02);
   EXPECT_LT(vehicle.state.velocity.norm(), 0.02);
@@ -191,8 +193,8 @@ TEST(MpcController, GrowsForACorridorWithMoreFacesThanReserved) {
     const double angle = 2.0 * kPi * k / 24.0;
     corridor.faces.push_back({Vec3(std::cos(angle), std::sin(angle), 0.0), 1.0});
   }
-  const Command& cmd = mpc.track(odometryOf(KinematicState{}, 0), straightPath(Vec3::Zero(), Vec3(3, 0.5, 0), 2.0),
-                                 corridor, 0);
+  const Command& cmd = mpc.track(odometryOf(KinematicState{}, 0),
+                                 straightPath(Vec3::Zero(), Vec3(3, 0.5, 0), 2.0), corridor, 0);
   ASSERT_EQ(cmd.mode, CommandMode::Tracking);
   EXPECT_TRUE(cmd.solver_rebuilt);
   EXPECT_GE(mpc.problem().faceCapacity(), 30);
@@ -217,7 +219,8 @@ TEST(MpcController, IsDeterministic) {
 }
 
 TEST(ControllerConfig, LoadsTheShippedFileAndRejectsBadValues) {
-  const ControllerConfig shipped = ControllerConfig::loadFile(std::string(SLOPENAV_CONFIG_DIR) + "/control.yaml");
+  const ControllerConfig shipped =
+      ControllerConfig::loadFile(std::string(SLOPENAV_CONFIG_DIR) + "/control.yaml");
   const ControllerConfig defaults;
   EXPECT_EQ(shipped.mpc.horizon_steps, defaults.mpc.horizon_steps);
   EXPECT_DOUBLE_EQ(shipped.mpc.step, defaults.mpc.step);
@@ -243,7 +246,7 @@ TEST(ControllerConfig, LoadsTheShippedFileAndRejectsBadValues) {
     root.finish();
     return c;
   };
-  EXPECT_THROW(load("mpc: {horizon_step: 15}\n"), ConfigError);                 // typo
+  EXPECT_THROW(load("mpc: {horizon_step: 15}\n"), ConfigError);                   // typo
   EXPECT_THROW(load("mpc: {limits: {acceleration_z_min: -12}}\n"), ConfigError);  // below -g
   EXPECT_THROW(load("mpc: {command_lookahead_s: 0.9, horizon_steps: 5}\n"), ConfigError);
   EXPECT_THROW(load("mpc: {weights: {position: [0, 1, 1]}}\n"), ConfigError);

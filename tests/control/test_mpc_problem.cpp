@@ -11,11 +11,14 @@ namespace {
 
 Vec3 randomVec(Rng& rng, double scale) { return scale * Vec3(rng.normal(), rng.normal(), rng.normal()); }
 
-KinematicState randomState(Rng& rng) { return {randomVec(rng, 2.0), randomVec(rng, 1.5), randomVec(rng, 2.0)}; }
+KinematicState randomState(Rng& rng) {
+  return {randomVec(rng, 2.0), randomVec(rng, 1.5), randomVec(rng, 2.0)};
+}
 
 // The eq.-11 cost of the jerks U, evaluated by rolling the model forward step by step: the
 // brute-force reference for the condensed matrices.
-double eq11Cost(const MpcConfig& c, const KinematicState& x0, const std::vector<Vec3>& refs, const qp::Vector& U) {
+double eq11Cost(const MpcConfig& c, const KinematicState& x0, const std::vector<Vec3>& refs,
+                const qp::Vector& U) {
   const MpcWeights& w = c.weights;
   KinematicState s = x0;
   double cost = 0.0;
@@ -88,11 +91,13 @@ TEST(MpcProblem, RowsEvaluateThePredictedStatesAndCorridor) {
       const int v_row = 3 * (n - 1) + axis;
       EXPECT_NEAR(AU[v_row] - problem.upper()[v_row], s.velocity[axis] - c.limits.velocity[axis], 1e-9);
       const int a_row = 3 * N + v_row;
-      EXPECT_NEAR(AU[a_row] - problem.upper()[a_row], s.acceleration[axis] - c.limits.accelerationMax(axis), 1e-9);
+      EXPECT_NEAR(AU[a_row] - problem.upper()[a_row], s.acceleration[axis] - c.limits.accelerationMax(axis),
+                  1e-9);
     }
     for (int i = 0; i < 2; ++i) {
       const int row = problem.corridorRow(n, i);
-      EXPECT_NEAR(AU[row] - problem.upper()[row], faces[static_cast<std::size_t>(i)].signedDistance(s.position), 1e-9);
+      EXPECT_NEAR(AU[row] - problem.upper()[row],
+                  faces[static_cast<std::size_t>(i)].signedDistance(s.position), 1e-9);
     }
     // The unused third face is a free row.
     const int unused = problem.corridorRow(n, 2);
@@ -161,7 +166,9 @@ TEST(MpcProblem, TheCoupledSolutionDiffersFromTheDiagonalOnlyVariant) {
   const qp::Vector diagonal = solve(P_diagonal);
   EXPECT_GT((coupled - diagonal).cwiseAbs().maxCoeff(), 1.0);  // m/s^3
   // Each is optimal for its own cost, so the coupled one costs less under the true cost.
-  auto cost = [&](const qp::Vector& U) { return 0.5 * U.dot(problem.hessian() * U) + problem.gradient().dot(U); };
+  auto cost = [&](const qp::Vector& U) {
+    return 0.5 * U.dot(problem.hessian() * U) + problem.gradient().dot(U);
+  };
   EXPECT_LT(cost(coupled), cost(diagonal));
 }
 

@@ -12,8 +12,10 @@ TEST(TripleIntegrator, AdvanceIsTheExactConstantJerkMotion) {
   const double t = 0.37;
   const KinematicState n = advance(s, j, t);
   for (int axis = 0; axis < 3; ++axis) {
-    EXPECT_NEAR(n.position[axis],
-                s.position[axis] + s.velocity[axis] * t + s.acceleration[axis] * t * t / 2 + j[axis] * t * t * t / 6, 1e-14);
+    EXPECT_NEAR(
+        n.position[axis],
+        s.position[axis] + s.velocity[axis] * t + s.acceleration[axis] * t * t / 2 + j[axis] * t * t * t / 6,
+        1e-14);
     EXPECT_NEAR(n.velocity[axis], s.velocity[axis] + s.acceleration[axis] * t + j[axis] * t * t / 2, 1e-14);
     EXPECT_NEAR(n.acceleration[axis], s.acceleration[axis] + j[axis] * t, 1e-14);
   }
@@ -44,7 +46,9 @@ TEST(TripleIntegrator, CondensedMatricesMatchAStepByStepRollout) {
     }
   }
   // A step's inputs never reach back in time.
-  EXPECT_EQ(model.positionFromInputs().triangularView<Eigen::StrictlyUpper>().toDenseMatrix().cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(
+      model.positionFromInputs().triangularView<Eigen::StrictlyUpper>().toDenseMatrix().cwiseAbs().maxCoeff(),
+      0.0);
 }
 
 }  // namespace

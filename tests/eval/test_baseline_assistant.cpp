@@ -45,7 +45,8 @@ TEST(BaselineAssistant, EveryModeFliesIntoAFineNetItCannotSee) {
   // The paper's Mavic 3 hit fine nets even in Brake mode: cameras do not see them.
   const sim::Scenario scenario =
       pushForward("net", "  nets:\n    - {origin: [5, -5, 0], edge_u: [0, 10, 0], edge_v: [0, 0, 4]}\n");
-  for (const auto mode : {eval::BaselineMode::Brake, eval::BaselineMode::NormalBypass, eval::BaselineMode::NiftyBypass}) {
+  for (const auto mode :
+       {eval::BaselineMode::Brake, eval::BaselineMode::NormalBypass, eval::BaselineMode::NiftyBypass}) {
     const eval::FlightResult r = flyWith(scenario, mode);
     ASSERT_FALSE(r.record.contacts.empty()) << eval::toString(mode);
     EXPECT_EQ(r.record.contacts.front().kind, world::ObjectKind::Net) << eval::toString(mode);
@@ -56,7 +57,8 @@ TEST(BaselineAssistant, BrakeHoldsWhereOnlyItsLargeClearanceIsBlockedNiftyFliesO
   // A wall of boxes 0.75 m beside the path: the body fits past it with room to spare (the
   // "clear corridor"), but not with Brake's 1 m clearance. Brake hovers against the clear
   // corridor, as the paper's Mavic 3 did in dense vegetation; Nifty Bypass (0.35 m) flies past.
-  const sim::Scenario scenario = pushForward("beside", "  boxes:\n    - {position: [6, 1.25], size_m: [6, 1.0, 3]}\n");
+  const sim::Scenario scenario =
+      pushForward("beside", "  boxes:\n    - {position: [6, 1.25], size_m: [6, 1.0, 3]}\n");
   const eval::FlightResult brake = flyWith(scenario, eval::BaselineMode::Brake);
   const eval::FlightResult nifty = flyWith(scenario, eval::BaselineMode::NiftyBypass);
   EXPECT_TRUE(brake.record.contacts.empty());
@@ -71,7 +73,8 @@ TEST(BaselineAssistant, BrakeSeesANarrowPostAnywhereInItsClearance) {
   // A 0.25 m post 0.6 m beside the path: inside Brake's clearance (the drone's size + 1 m), and
   // between the depth rays of any sampling coarser than the post. The body would pass it (the
   // corridor is clear); Brake stops short of it and hovers.
-  const sim::Scenario scenario = pushForward("post", "  boxes:\n    - {position: [6, 0.6], size_m: [0.25, 0.25, 3]}\n");
+  const sim::Scenario scenario =
+      pushForward("post", "  boxes:\n    - {position: [6, 0.6], size_m: [0.25, 0.25, 3]}\n");
   const eval::FlightResult brake = flyWith(scenario, eval::BaselineMode::Brake);
   EXPECT_TRUE(brake.record.contacts.empty());
   EXPECT_LT(brake.record.truth_trajectory.back().pose.position.x(), 6.0 - 0.125 - 0.3);

@@ -117,5 +117,6 @@ TEST(Campaign, MergeRefusesIncompleteOrMixedShards) {
 TEST(Campaign, ShardLabelsParseOnlyWhenWellFormed) {
   EXPECT_EQ(eval::parseShard("0/1"), std::optional(std::pair(0, 1)));
   EXPECT_EQ(eval::parseShard("7/8"), std::optional(std::pair(7, 8)));
-  for (const char* bad : {"8/8", "-1/4", "1/0", "1", "a/b", "1/4x", ""}) EXPECT_FALSE(eval::parseShard(bad)) << bad;
+  for (const char* bad : {"8/8", "-1/4", "1/0", "1", "a/b", "1/4x", ""})
+    EXPECT_FALSE(eval::parseShard(bad)) << bad;
 }

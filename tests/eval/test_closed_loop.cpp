@@ -56,7 +56,8 @@ TEST(ClosedLoop, ThePilotsManualSwitchHandsTheSticksToTheAutopilotAndBack) {
   for (const auto& s : assisted.series) EXPECT_FALSE(s.pilot_manual);
 
   // Manual from 1.5 s to 3 s: the sticks fly the drone to the left, through the manual mode.
-  const eval::FlightRecord flipped = flyWith("  switches: [{at_s: 1.5, mode: manual}, {at_s: 3, mode: assisted}]\n");
+  const eval::FlightRecord flipped =
+      flyWith("  switches: [{at_s: 1.5, mode: manual}, {at_s: 3, mode: assisted}]\n");
   EXPECT_LT(std::abs(lateralAt(flipped, 1.5)), 0.05);
   EXPECT_GT(lateralAt(flipped, 3.0) - lateralAt(flipped, 1.5), 0.3);
   for (const auto& s : flipped.series) {

@@ -20,7 +20,8 @@ TEST(Flight, ShortNarrowFlightWritesEveryOutputAndASummaryThatAddsUp) {
   std::filesystem::remove_all(out);
   const eval::FlightResult r = eval::flyScenario(scenario, sim::SimulatorConfig::load(kConfig),
                                                  nav::NavConfig::load(kConfig), options, out);
-  for (const char* f : {"summary.json", "report.html", "trajectory.tum", "trajectory_truth.tum", "map.ply", "cloud.ply"}) {
+  for (const char* f :
+       {"summary.json", "report.html", "trajectory.tum", "trajectory_truth.tum", "map.ply", "cloud.ply"}) {
     EXPECT_GT(std::filesystem::file_size(out / f), 0u) << f;
   }
   const auto& s = r.summary;
@@ -52,8 +53,10 @@ TEST(Flight, TheTruthTrajectoryCoversTheWholeFlightForEveryAssistant) {
   eval::FlightOptions options;
   options.duration = fromSeconds(3.0);
   const std::size_t imu_samples = static_cast<std::size_t>(3.0 * sim_config.vehicle.imu.rate_hz);
-  const eval::FlightResult ours = eval::flyScenario(scenario, sim_config, nav::NavConfig::load(kConfig), options, {});
-  EXPECT_NEAR(static_cast<double>(ours.record.truth_trajectory.size()), static_cast<double>(imu_samples), 1.0);
+  const eval::FlightResult ours =
+      eval::flyScenario(scenario, sim_config, nav::NavConfig::load(kConfig), options, {});
+  EXPECT_NEAR(static_cast<double>(ours.record.truth_trajectory.size()), static_cast<double>(imu_samples),
+              1.0);
   EXPECT_GT(ours.record.estimated_trajectory.size(), 0u);
   EXPECT_LT(ours.record.estimated_trajectory.size(), ours.record.truth_trajectory.size());
   ASSERT_EQ(ours.record.truth_at_estimates.size(), ours.record.estimated_trajectory.size());
@@ -62,7 +65,8 @@ TEST(Flight, TheTruthTrajectoryCoversTheWholeFlightForEveryAssistant) {
   }
   const eval::FlightResult brake = eval::flyBaseline(
       scenario, sim_config, eval::BaselineParams::forMode(eval::BaselineMode::Brake), options, {});
-  EXPECT_NEAR(static_cast<double>(brake.record.truth_trajectory.size()), static_cast<double>(imu_samples), 1.0);
+  EXPECT_NEAR(static_cast<double>(brake.record.truth_trajectory.size()), static_cast<double>(imu_samples),
+              1.0);
   EXPECT_TRUE(brake.record.estimated_trajectory.empty());
   EXPECT_TRUE(brake.summary["ate_rmse_m"].is_null());
 }

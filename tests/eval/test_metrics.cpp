@@ -12,7 +12,8 @@ std::vector<StampedPose> helix(std::size_t n) {
   std::vector<StampedPose> out;
   for (std::size_t i = 0; i < n; ++i) {
     const double s = 0.05 * static_cast<double>(i);
-    out.push_back({static_cast<TimeNs>(i) * 5'000'000, {Vec3(3 * std::cos(s), 3 * std::sin(s), 0.2 * s), yawRotation(s)}});
+    out.push_back({static_cast<TimeNs>(i) * 5'000'000,
+                   {Vec3(3 * std::cos(s), 3 * std::sin(s), 0.2 * s), yawRotation(s)}});
   }
   return out;
 }
@@ -36,7 +37,8 @@ TEST(Metrics, AteIsTheRmsOfTheResidualNoise) {
   const auto truth = helix(4000);
   Rng rng(3);
   std::vector<StampedPose> estimate = truth;
-  for (auto& p : estimate) p.pose.position += Vec3(rng.normal(0, 0.01), rng.normal(0, 0.01), rng.normal(0, 0.01));
+  for (auto& p : estimate)
+    p.pose.position += Vec3(rng.normal(0, 0.01), rng.normal(0, 0.01), rng.normal(0, 0.01));
   // Isotropic 1 cm noise per axis: RMS of the 3-D error is sqrt(3) cm.
   EXPECT_NEAR(trajectoryError(truth, estimate).ate_rmse_m, std::sqrt(3.0) * 0.01, 0.001);
 }
@@ -50,9 +52,9 @@ TEST(Metrics, StickFollowingAndStuckTime) {
     s.commanded_direction_clear = true;
   }
   series[0].cause = control::FallbackCause::CorridorFailure;  // not counted: constrained
-  series[1].d_min = 0.5;                                       // not counted: near an obstacle
-  series[2].velocity = Vec3::Zero();                           // stuck against a clear corridor
-  series[3].velocity = Vec3::Zero();                           // hovering, the stick's way blocked
+  series[1].d_min = 0.5;                                      // not counted: near an obstacle
+  series[2].velocity = Vec3::Zero();                          // stuck against a clear corridor
+  series[3].velocity = Vec3::Zero();                          // hovering, the stick's way blocked
   series[3].commanded_direction_clear = false;
   const StickFollowing f = stickFollowing(series, 1.3);
   EXPECT_EQ(f.samples, 8u);

@@ -273,7 +273,8 @@ TEST_F(CourtyardFlight, RegisteredFramesCarryUndistortedPointsInvalidReturnsAndT
       const Vec3 registered = f.points[point].position.cast<double>();
       errors.push_back((registered - *hit).norm());
       const TimeNs t = f.timebase_ns + offset;
-      const Vec3 measured = flight.at(t).pose.compose(rig.lidarInImu()).inverse().apply(*hit);  // no range noise
+      const Vec3 measured =
+          flight.at(t).pose.compose(rig.lidarInImu()).inverse().apply(*hit);  // no range noise
       off_trajectory.push_back((registered - f.sensorPoseAt(t).apply(measured)).norm());
       ++point;
     } else {

@@ -46,8 +46,8 @@ inline void addPoint(msgs::RegisteredFrame& f, const Vec3& world, std::uint32_t 
 /// whether a return is lost to the near-range blind effect. Lost and missing returns become
 /// invalid returns, as the Mid-360 reports them.
 template <typename RangeOf, typename Lost>
-msgs::RegisteredFrame scanFrame(const msgs::Mid360Pattern& pattern, const Pose& pose, TimeNs timebase, RangeOf&& rangeOf,
-                                Lost&& lost) {
+msgs::RegisteredFrame scanFrame(const msgs::Mid360Pattern& pattern, const Pose& pose, TimeNs timebase,
+                                RangeOf&& rangeOf, Lost&& lost) {
   msgs::RegisteredFrame f = restingFrame(pose, timebase);
   for (std::uint64_t j = pattern.firstFiringAtOrAfter(timebase); pattern.firingTime(j) < f.stamp; ++j) {
     const TimeNs t = pattern.firingTime(j);
@@ -65,7 +65,8 @@ msgs::RegisteredFrame scanFrame(const msgs::Mid360Pattern& pattern, const Pose& 
 }
 
 template <typename RangeOf>
-msgs::RegisteredFrame scanFrame(const msgs::Mid360Pattern& pattern, const Pose& pose, TimeNs timebase, RangeOf&& rangeOf) {
+msgs::RegisteredFrame scanFrame(const msgs::Mid360Pattern& pattern, const Pose& pose, TimeNs timebase,
+                                RangeOf&& rangeOf) {
   return scanFrame(pattern, pose, timebase, rangeOf, [](double, std::uint64_t) { return false; });
 }
 
@@ -102,9 +103,11 @@ inline int countCounterMismatches(const OccupancyMap& map) {
     for (idx.y() = w.origin().y(); idx.y() < w.origin().y() + w.size().y(); ++idx.y())
       for (idx.x() = w.origin().x(); idx.x() < w.origin().x() + w.size().x(); ++idx.x()) {
         CellCounters expected;
-        for (const Vec3i& d : occ_ball) expected.n_occ += map.occupancy(idx + d) == Occupancy::Occupied ? 1 : 0;
+        for (const Vec3i& d : occ_ball)
+          expected.n_occ += map.occupancy(idx + d) == Occupancy::Occupied ? 1 : 0;
         if (c.inflation.unknown_inflation) {
-          for (const Vec3i& d : unk_ball) expected.n_unk += map.occupancy(idx + d) == Occupancy::Unknown ? 1 : 0;
+          for (const Vec3i& d : unk_ball)
+            expected.n_unk += map.occupancy(idx + d) == Occupancy::Unknown ? 1 : 0;
         }
         if (c.frontiers.enabled) {
           for (int dz = -1; dz <= 1; ++dz)
@@ -117,8 +120,9 @@ inline int countCounterMismatches(const OccupancyMap& map) {
         if (!got || !(*got == expected)) {
           if (mismatches < 5) {
             ADD_FAILURE() << "cell " << idx.transpose() << ": n_occ " << (got ? got->n_occ : -1) << " vs "
-                          << expected.n_occ << ", n_unk " << (got ? got->n_unk : -1) << " vs " << expected.n_unk
-                          << ", n_f " << (got ? int(got->n_f) : -1) << " vs " << int(expected.n_f);
+                          << expected.n_occ << ", n_unk " << (got ? got->n_unk : -1) << " vs "
+                          << expected.n_unk << ", n_f " << (got ? int(got->n_f) : -1) << " vs "
+                          << int(expected.n_f);
           }
           ++mismatches;
         }
@@ -171,7 +175,8 @@ class RandomFlight {
         p = b.min() + (b.max() - b.min()).cwiseProduct(Vec3(rng_.uniform(), rng_.uniform(), rng_.uniform()));
         p += Vec3(std::floor(position_.x() / 4.0) * 4.0, std::floor(position_.y() / 4.0) * 4.0, 0.0);
       } else {
-        p = start + Vec3(rng_.normal(0.0, 1.5), rng_.normal(0.0, 1.5), rng_.normal(0.0, 0.7)) * rng_.uniform(0.2, 2.5);
+        p = start + Vec3(rng_.normal(0.0, 1.5), rng_.normal(0.0, 1.5), rng_.normal(0.0, 0.7)) *
+                        rng_.uniform(0.2, 2.5);
       }
       addPoint(f, p, offset);
     }

@@ -38,10 +38,10 @@ TEST(BadInput, BadPointsAreSkippedAndCounted) {
   bad.points.push_back({Vec3f(nan, 0.0f, 0.0f), 0});
   bad.points.push_back({Vec3f(1.0f, inf, 0.0f), 0});
   bad.points.push_back({Vec3f(-inf, 0.0f, nan), 0});
-  bad.points.push_back({Vec3f(5e3f, 0.0f, 0.0f), 0});   // 5 km: absurd
-  bad.points.push_back({Vec3f(1e30f, 0.0f, 0.0f), 0});  // finite but absurd
-  bad.points.push_back({Vec3f(0.1f, 0.05f, 0.05f), 0}); // 5 cm from the sensor: too close
-  bad.invalid.push_back({2000, 9});                     // no such line
+  bad.points.push_back({Vec3f(5e3f, 0.0f, 0.0f), 0});    // 5 km: absurd
+  bad.points.push_back({Vec3f(1e30f, 0.0f, 0.0f), 0});   // finite but absurd
+  bad.points.push_back({Vec3f(0.1f, 0.05f, 0.05f), 0});  // 5 cm from the sensor: too close
+  bad.invalid.push_back({2000, 9});                      // no such line
   OccupancyMap clean(config), dirty(config);
   clean.insertFrame(good, pattern);
   const FrameStats s = dirty.insertFrame(bad, pattern);

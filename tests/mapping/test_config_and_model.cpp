@@ -90,7 +90,8 @@ TEST(LogOddsModel, ThresholdsAreInclusiveAndSharedByQueriesAndCounters) {
   // by its neighbours. With p_hit such that hit + miss = l_occ after quantisation.
   ProbabilityConfig p;
   p.p_miss = 0.4;
-  p.p_occ = LogOddsModel::probabilityOf(static_cast<LogOdds>(LogOddsModel::quantise(0.7) + LogOddsModel::quantise(0.4)));
+  p.p_occ = LogOddsModel::probabilityOf(
+      static_cast<LogOdds>(LogOddsModel::quantise(0.7) + LogOddsModel::quantise(0.4)));
   p.p_hit = 0.7;
   p.p_max = 0.95;
   const LogOddsModel edge(p);

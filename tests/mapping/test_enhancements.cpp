@@ -13,7 +13,8 @@ using namespace slopenav::mapping::test;
 namespace {
 
 // Distance along a beam to a vertical cylinder (axis through `center`, z in [z0, z1]).
-std::optional<double> cylinderRange(const Vec3& o, const Vec3& d, const Vec2& center, double radius, double z0, double z1) {
+std::optional<double> cylinderRange(const Vec3& o, const Vec3& d, const Vec2& center, double radius,
+                                    double z0, double z1) {
   const Vec2 m = o.head<2>() - center;
   const Vec2 dh = d.head<2>();
   const double a = dh.squaredNorm(), b = m.dot(dh), c = m.squaredNorm() - radius * radius;
@@ -93,7 +94,8 @@ TEST(Enhancements, SkyBecomesFreeOnlyThroughInfinitePoints) {
     const Vec3i idx = w.indexOfSlot(slot);
     const Vec3 v = map_with.centerOf(idx) - pose.position;
     const double elevation = std::atan2(v.z(), v.head<2>().norm());
-    if (v.norm() < 2.0 || v.norm() > 4.0 || elevation < degToRad(15.0) || elevation > degToRad(45.0)) continue;
+    if (v.norm() < 2.0 || v.norm() > 4.0 || elevation < degToRad(15.0) || elevation > degToRad(45.0))
+      continue;
     ++sky;
     free_with += map_with.occupancy(idx) == Occupancy::Free ? 1 : 0;
     unknown_without += map_without.occupancy(idx) == Occupancy::Unknown ? 1 : 0;
@@ -129,7 +131,8 @@ TEST(Enhancements, NetSeenFromCloseIsNotErasedByBlindPoints) {
   const Pose far = poseAt(Vec3(-1.35, 0.0, 0.0)), close = poseAt(Vec3(0.0, 0.0, 0.0));
   // The net's cells (x = 0.65 m, |y| <= 0.3 m, z in [0, 0.3] m) and the space behind it.
   const Vec3i lo = checked.indexOf(Vec3(net_x, -0.3, 0.0)), hi = checked.indexOf(Vec3(net_x, 0.3, 0.3));
-  const Vec3i behind_lo = checked.indexOf(Vec3(net_x + 0.2, -0.3, 0.0)), behind_hi = checked.indexOf(Vec3(2.0, 0.3, 0.3));
+  const Vec3i behind_lo = checked.indexOf(Vec3(net_x + 0.2, -0.3, 0.0)),
+              behind_hi = checked.indexOf(Vec3(2.0, 0.3, 0.3));
   const int cells = (hi - lo + Vec3i::Ones()).prod();
   int k = 0;
   for (; k < 10; ++k) {
@@ -157,7 +160,8 @@ TEST(Enhancements, NetSeenFromCloseIsNotErasedByBlindPoints) {
   EXPECT_EQ(countCells(checked, behind_lo, behind_hi, Occupancy::Free), 0);
   // Without the blind check the same frames erase the net and clear the space behind it.
   EXPECT_LT(countCells(unchecked, lo, hi, Occupancy::Occupied), cells / 10);
-  EXPECT_GT(countCells(unchecked, behind_lo, behind_hi, Occupancy::Free), (behind_hi - behind_lo + Vec3i::Ones()).prod() / 2);
+  EXPECT_GT(countCells(unchecked, behind_lo, behind_hi, Occupancy::Free),
+            (behind_hi - behind_lo + Vec3i::Ones()).prod() / 2);
 }
 
 // A sensor of another make: two lines, one straight up, one horizontal and turning once a

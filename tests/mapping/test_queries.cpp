@@ -22,16 +22,17 @@ OccupancyMap structuredMap(const MapConfig& config, const Vec3& center = Vec3(0.
   OccupancyMap map(config);
   for (int k = 0; k < 4; ++k) {
     const Pose pose = poseAt(center + Vec3(0.1 * k, 0.0, 0.0));
-    const auto frame = scanFrame(pattern, pose, k * kFramePeriod, [](const Vec3& o, const Vec3& d) -> std::optional<double> {
-      std::optional<double> best;
-      if (d.x() > 1e-9) {
-        const double s = (o.x() < 1.2 ? 1.25 - o.x() : 1e9) / d.x();
-        const Vec3 p = o + s * d;
-        if (std::fabs(p.y() - 0.2) < 0.6 && p.z() > -0.6 && p.z() < 0.6) best = s;
-      }
-      if (auto g = groundRange(o, d, -0.55); g && (!best || *g < *best)) best = g;
-      return best;
-    });
+    const auto frame =
+        scanFrame(pattern, pose, k * kFramePeriod, [](const Vec3& o, const Vec3& d) -> std::optional<double> {
+          std::optional<double> best;
+          if (d.x() > 1e-9) {
+            const double s = (o.x() < 1.2 ? 1.25 - o.x() : 1e9) / d.x();
+            const Vec3 p = o + s * d;
+            if (std::fabs(p.y() - 0.2) < 0.6 && p.z() > -0.6 && p.z() < 0.6) best = s;
+          }
+          if (auto g = groundRange(o, d, -0.55); g && (!best || *g < *best)) best = g;
+          return best;
+        });
     map.insertFrame(frame, pattern);
   }
   return map;
@@ -94,7 +95,8 @@ TEST(Queries, SlidingKeepsTheOverlappingCells) {
       const Vec3i idx = w.indexOfSlot(slot);
       before.emplace_back(idx, map.logOdds(idx));
     }
-    const Vec3 to = map.centerOf(w.center()) + Vec3(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-0.5, 0.5));
+    const Vec3 to = map.centerOf(w.center()) +
+                    Vec3(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-0.5, 0.5));
     const FrameStats s = map.insertFrame(restingFrame(poseAt(to), (step + 10) * kFramePeriod), pattern);
     ASSERT_FALSE(s.map_reset);
     int kept = 0;
@@ -132,8 +134,9 @@ TEST(Queries, ObstacleBoxQueryMatchesPerCellStates) {
           const Vec3i idx(x, y, z);
           if (!map.inWindow(idx)) continue;
           const Occupancy s = map.occupancy(idx);
-          const bool keep = which == ObstacleCells::OccupiedAndFrontier ? (s == Occupancy::Occupied || map.isFrontier(idx))
-                                                                        : s != Occupancy::Free;
+          const bool keep = which == ObstacleCells::OccupiedAndFrontier
+                                ? (s == Occupancy::Occupied || map.isFrontier(idx))
+                                : s != Occupancy::Free;
           frontiers += map.isFrontier(idx) ? 1 : 0;
           if (keep) expected.push_back(map.centerOf(idx));
         }
@@ -144,7 +147,8 @@ TEST(Queries, ObstacleBoxQueryMatchesPerCellStates) {
   map.collectObstacleCells(box, ObstacleCells::OccupiedAndFrontier, frontier_cells);
   map.collectObstacleCells(box, ObstacleCells::OccupiedAndUnknown, unknown_cells);
   EXPECT_LT(frontier_cells.size() * 2, unknown_cells.size()) << "frontiers are what makes the corridor cheap";
-  EXPECT_THROW(map.collectObstacleCells(Box(Vec3::Constant(NAN), Vec3::Ones()), ObstacleCells::OccupiedAndUnknown, unknown_cells),
+  EXPECT_THROW(map.collectObstacleCells(Box(Vec3::Constant(NAN), Vec3::Ones()),
+                                        ObstacleCells::OccupiedAndUnknown, unknown_cells),
                std::invalid_argument);
 }
 
@@ -157,7 +161,8 @@ TEST(Queries, FrontierIsUnknownNextToKnownFree) {
     int free_around = 0;
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) free_around += map.occupancy(idx + Vec3i(dx, dy, dz)) == Occupancy::Free;
+        for (int dx = -1; dx <= 1; ++dx)
+          free_around += map.occupancy(idx + Vec3i(dx, dy, dz)) == Occupancy::Free;
     const bool expected = map.occupancy(idx) == Occupancy::Unknown && free_around > 0 && free_around < 27;
     ASSERT_EQ(map.isFrontier(idx), expected) << idx.transpose();
     frontiers += expected;
@@ -181,7 +186,8 @@ TEST(Queries, FirstInflatedCellOnSegmentMatchesTraversal) {
   Rng rng(8);
   int found = 0, clear = 0;
   for (int i = 0; i < 500; ++i) {
-    const Vec3 a = map.centerOf(map.window().center()) + Vec3(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-0.3, 0.3));
+    const Vec3 a = map.centerOf(map.window().center()) +
+                   Vec3(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-0.3, 0.3));
     const Vec3 b = a + Vec3(rng.normal(), rng.normal(), 0.5 * rng.normal()) * rng.uniform(0.1, 3.0);
     std::optional<Vec3i> expected;
     traverseSegment(a, b, 0.1, [&](const Vec3i& c) {
@@ -230,5 +236,6 @@ TEST(Queries, PlyExportHoldsTheOccupiedCells) {
     EXPECT_LT((read[i] - occupied[i]).norm(), 1e-3);
     EXPECT_EQ(map.occupancy(map.indexOf(read[i])), Occupancy::Occupied);
   }
-  EXPECT_THROW(writeOccupiedCellsPly(map, std::filesystem::path("/nonexistent-dir/x.ply")), std::runtime_error);
+  EXPECT_THROW(writeOccupiedCellsPly(map, std::filesystem::path("/nonexistent-dir/x.ply")),
+               std::runtime_error);
 }

@@ -63,16 +63,20 @@ class ReferenceMap {
       const Pose pose = f.sensorPoseAt(t);
       const Vec3 d = (pose.orientation * pattern.direction(t, r.line)).normalized();
       bool blind = false;
-      traverseSegment(pose.position, pose.position + d * config_.infinite_points.blind_check_range, res, [&](const Vec3i& c) {
-        blind = blind || (window.contains(c) && model_.classify(at(keyOf(c))) == Occupancy::Occupied);
-        return true;
-      });
+      traverseSegment(pose.position, pose.position + d * config_.infinite_points.blind_check_range, res,
+                      [&](const Vec3i& c) {
+                        blind = blind ||
+                                (window.contains(c) && model_.classify(at(keyOf(c))) == Occupancy::Occupied);
+                        return true;
+                      });
       if (blind) continue;
-      traverseSegment(pose.position, pose.position + d * config_.infinite_points.ray_length, res, [&](const Vec3i& c) {
-        const Key k = keyOf(c);
-        if (window.contains(c) && !hits.contains(k) && !misses.contains(k)) infinite.insert(k);
-        return true;
-      });
+      traverseSegment(pose.position, pose.position + d * config_.infinite_points.ray_length, res,
+                      [&](const Vec3i& c) {
+                        const Key k = keyOf(c);
+                        if (window.contains(c) && !hits.contains(k) && !misses.contains(k))
+                          infinite.insert(k);
+                        return true;
+                      });
     }
     for (const Key& k : infinite) at(k) = model_.afterMiss(at(k));
   }
@@ -127,7 +131,8 @@ void runRandomFlight(const MapConfig& config, std::uint64_t seed, int frames, bo
     }
     ASSERT_EQ(mismatches, 0) << "log-odds after frame " << k;
     for (std::uint32_t brick = 0; brick < w.brickCount(); ++brick) {
-      ASSERT_EQ(map.occupiedCellsOfBrick(brick), occupied_in_brick[brick]) << "brick " << brick << " after frame " << k;
+      ASSERT_EQ(map.occupiedCellsOfBrick(brick), occupied_in_brick[brick])
+          << "brick " << brick << " after frame " << k;
     }
     ASSERT_EQ(countCounterMismatches(map), 0) << "counters after frame " << k;
   }
@@ -214,7 +219,8 @@ TEST(RandomFlights, AFreshMapFarFromItsWindowBuildsWhatAClearedMapBuilds) {
   for (std::uint32_t slot = 0; slot < w.cellCount(); ++slot) {
     const Vec3i idx = w.indexOfSlot(slot);
     known += fresh.occupancy(idx) != Occupancy::Unknown ? 1 : 0;
-    if (fresh.logOdds(idx) != used.logOdds(idx) || !(*fresh.countersOf(idx) == *used.countersOf(idx))) ++mismatches;
+    if (fresh.logOdds(idx) != used.logOdds(idx) || !(*fresh.countersOf(idx) == *used.countersOf(idx)))
+      ++mismatches;
   }
   EXPECT_EQ(mismatches, 0);
   EXPECT_GT(known, 100);  // the frame really built a map

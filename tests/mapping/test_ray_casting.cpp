@@ -103,14 +103,16 @@ TEST(RayCasting, EachRayStartsAtTheSensorPositionAtItsFiringTime) {
   msgs::RegisteredFrame f;
   f.timebase_ns = 0;
   f.stamp = kFramePeriod;
-  f.sensor_trajectory = {{0, poseAt(Vec3(0.05, -0.45, 0.05))}, {kFramePeriod, poseAt(Vec3(0.05, 0.55, 0.05))}};
+  f.sensor_trajectory = {{0, poseAt(Vec3(0.05, -0.45, 0.05))},
+                         {kFramePeriod, poseAt(Vec3(0.05, 0.55, 0.05))}};
   addPoint(f, Vec3(1.05, -0.45, 0.05), 0);
   addPoint(f, Vec3(1.05, 0.55, 0.05), static_cast<std::uint32_t>(kFramePeriod));
   addPoint(f, Vec3(1.05, 0.05, 0.05), static_cast<std::uint32_t>(kFramePeriod / 2));
   map.insertFrame(f, pattern);
   for (const double y : {-0.45, 0.05, 0.55}) {
     for (int i = 0; i < 10; ++i) {
-      EXPECT_EQ(map.occupancy(cellIndexOf(Vec3(0.05 + 0.1 * i, y, 0.05), 0.1)), Occupancy::Free) << y << " " << i;
+      EXPECT_EQ(map.occupancy(cellIndexOf(Vec3(0.05 + 0.1 * i, y, 0.05), 0.1)), Occupancy::Free)
+          << y << " " << i;
     }
     EXPECT_EQ(map.occupancy(cellIndexOf(Vec3(1.05, y, 0.05), 0.1)), Occupancy::Occupied) << y;
   }

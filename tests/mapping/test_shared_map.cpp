@@ -22,7 +22,9 @@ constexpr int kFrames = 49;
 
 // Frame k hits one cell of its own on a grid 1.25 m in front of the sensor; no ray of another
 // frame crosses it.
-Vec3 targetOf(long k) { return {1.25, -0.55 + 0.2 * static_cast<double>(k % 7), -0.55 + 0.2 * static_cast<double>(k / 7)}; }
+Vec3 targetOf(long k) {
+  return {1.25, -0.55 + 0.2 * static_cast<double>(k % 7), -0.55 + 0.2 * static_cast<double>(k / 7)};
+}
 
 // Frame k, its sensor at rest, with its one point on its target.
 msgs::RegisteredFrame frameOf(long k) {
@@ -63,7 +65,8 @@ TEST(SharedMap, ReadersSeeConsistentMapsWhileTheWriterUpdates) {
         if (q.inflation(q.indexOf(targetOf(k))) != Inflation::Occupied) ++inconsistent;
         if (k + 1 < kFrames && q.occupancy(q.indexOf(targetOf(k + 1))) == Occupancy::Occupied) ++inconsistent;
         cells.clear();
-        q.collectObstacleCells(Box(Vec3(-0.5, -0.7, -0.6), Vec3(1.5, 0.7, 0.7)), ObstacleCells::OccupiedAndFrontier, cells);
+        q.collectObstacleCells(Box(Vec3(-0.5, -0.7, -0.6), Vec3(1.5, 0.7, 0.7)),
+                               ObstacleCells::OccupiedAndFrontier, cells);
       }
       ++reads;
       // A planner ten times faster than the real one's 100 Hz.
@@ -82,7 +85,8 @@ TEST(SharedMap, ReadersSeeConsistentMapsWhileTheWriterUpdates) {
   EXPECT_EQ(inconsistent.load(), 0);
   const auto view = shared.read();
   EXPECT_EQ(view.map().lastUpdateStamp(), kFrames * kFramePeriod);
-  for (long k = 0; k < kFrames; ++k) EXPECT_EQ(view.map().occupancy(view.map().indexOf(targetOf(k))), Occupancy::Occupied) << k;
+  for (long k = 0; k < kFrames; ++k)
+    EXPECT_EQ(view.map().occupancy(view.map().indexOf(targetOf(k))), Occupancy::Occupied) << k;
   EXPECT_EQ(countCounterMismatches(view.map()), 0);
 }
 

@@ -16,9 +16,9 @@ namespace {
 // The counts of a frame (not its times), as one comparable tuple.
 auto countsOf(const FrameStats& s) {
   return std::make_tuple(s.points_used, s.points_beyond_range, s.points_outside_window, s.skipped_non_finite,
-                         s.skipped_absurd, s.skipped_too_close, s.infinite_points, s.blind_points, s.invalid_bad_line,
-                         s.cells_traversed, s.bricks_passed_over, s.cells_updated, s.cells_hit, s.state_changes,
-                         s.slabs_slid, s.map_reset);
+                         s.skipped_absurd, s.skipped_too_close, s.infinite_points, s.blind_points,
+                         s.invalid_bad_line, s.cells_traversed, s.bricks_passed_over, s.cells_updated,
+                         s.cells_hit, s.state_changes, s.slabs_slid, s.map_reset);
 }
 
 // Flies the same random frames into a map of one thread and into one of `threads`, and counts
@@ -42,7 +42,8 @@ void expectSameMapAsOneThread(MapConfig config, int threads, std::uint64_t seed,
     const RingWindow& w = single.window();
     for (std::uint32_t slot = 0; slot < w.cellCount(); ++slot) {
       const Vec3i idx = w.indexOfSlot(slot);
-      const bool same = single.logOdds(idx) == team.logOdds(idx) && single.countersOf(idx) == team.countersOf(idx) &&
+      const bool same = single.logOdds(idx) == team.logOdds(idx) &&
+                        single.countersOf(idx) == team.countersOf(idx) &&
                         single.isFrontier(idx) == team.isFrontier(idx);
       if (!same && ++mismatches <= 3) ADD_FAILURE() << "frame " << k << ", cell " << idx.transpose();
     }

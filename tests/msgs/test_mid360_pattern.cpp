@@ -24,7 +24,8 @@ double coverage(const Mid360Pattern& pattern, double duration_s) {
     const TimeNs t = pattern.firingTime(k);
     const int line = pattern.firingLine(k);
     const int a = std::min(az_bins - 1, static_cast<int>(pattern.azimuth(t) / bin));
-    const int e = std::clamp(static_cast<int>((pattern.elevation(t, line) - c.elevation_min) / bin), 0, el_bins - 1);
+    const int e =
+        std::clamp(static_cast<int>((pattern.elevation(t, line) - c.elevation_min) / bin), 0, el_bins - 1);
     hit[static_cast<std::size_t>(a * el_bins + e)] = 1;
   }
   double count = 0;
@@ -89,8 +90,8 @@ TEST(Mid360Pattern, DirectionIsAPureFunctionOfTimeAndLine) {
 }
 
 TEST(Mid360Pattern, ConfigRejectsABandNarrowerThanTheFan) {
-  const auto node = ConfigNode::fromString("elevation_min_deg: 0\nelevation_max_deg: 5\nline_spacing_deg: 2\n",
-                                           "lidar.yaml");
+  const auto node = ConfigNode::fromString(
+      "elevation_min_deg: 0\nelevation_max_deg: 5\nline_spacing_deg: 2\n", "lidar.yaml");
   EXPECT_THROW(msgs::Mid360PatternConfig::fromYaml(node), ConfigError);
 }
 

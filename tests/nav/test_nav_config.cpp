@@ -24,7 +24,8 @@ TEST(NavConfig, InflationRadiiTheMapRejectsAreNamedAndLeaveTheConfigUnchanged) {
   nav::NavConfig config = nav::NavConfig::load(sim::fixture::configDir());
   const nav::NavConfig before = config;
   // 24 cells of 0.1 m is the largest radius the map accepts.
-  for (const auto& [d0, r_unk, key] : {std::tuple{3.0, 0.3, "inflation.r_occ"}, std::tuple{0.3, 3.0, "inflation.r_unk"}}) {
+  for (const auto& [d0, r_unk, key] :
+       {std::tuple{3.0, 0.3, "inflation.r_occ"}, std::tuple{0.3, 3.0, "inflation.r_unk"}}) {
     try {
       config.setInflationRadii(d0, r_unk);
       FAIL() << "accepted r_occ " << d0 << ", r_unk " << r_unk;

@@ -48,7 +48,7 @@ struct ClosedLoopRun {
   bool ground_truth = false;
   std::function<void(nav::NavConfig&)> edit_config = [](nav::NavConfig&) {};
 
-  double max_speed_after = 0.0;   // after `settle`
+  double max_speed_after = 0.0;  // after `settle`
   double max_rate = 0.0;
   double min_throttle = 1.0, max_throttle = 0.0;
   Vec3 start = Vec3::Zero(), end = Vec3::Zero();
@@ -85,7 +85,8 @@ struct ClosedLoopRun {
         min_throttle = std::min(min_throttle, c->command.throttle);
         max_throttle = std::max(max_throttle, c->command.throttle);
       }
-      if (toSeconds(t) > settle) max_speed_after = std::max(max_speed_after, sim.truthState().velocity.norm());
+      if (toSeconds(t) > settle)
+        max_speed_after = std::max(max_speed_after, sim.truthState().velocity.norm());
     }
     end = sim.truthState().position;
     contacts = sim.contacts().size();
@@ -105,7 +106,9 @@ struct ClosedLoopRun {
   }
 };
 
-control::ControllerConfig controllerConfig() { return nav::NavConfig::load(sim::fixture::configDir()).controller; }
+control::ControllerConfig controllerConfig() {
+  return nav::NavConfig::load(sim::fixture::configDir()).controller;
+}
 
 }  // namespace
 
@@ -122,7 +125,8 @@ TEST(NavigationStack, LidarDropoutBrakesHoldsAndRecovers) {
   ClosedLoopRun run;
   run.drop_lidar = [](TimeNs t) { return t > fromSeconds(4.0) && t < fromSeconds(5.5); };
   // The pilot pushes forward the whole time: the drone must stop while blind.
-  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 6, forward: 0.4, left: 0, up: 0, yaw: 0}\n"), 8.0, 0.0);
+  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 6, forward: 0.4, left: 0, up: 0, yaw: 0}\n"),
+          8.0, 0.0);
   EXPECT_GE(run.episodes(FallbackCause::StaleMap), 1u);
   EXPECT_EQ(run.contacts, 0u);
   run.expectBoundedCommands(controllerConfig());
@@ -134,7 +138,8 @@ TEST(NavigationStack, InvalidAndLostJoystickBrake) {
     if (t > fromSeconds(4.0) && t < fromSeconds(4.5)) j.forward = std::nan("");
     if (t > fromSeconds(6.0)) j.stamp = fromSeconds(6.0);  // the link is lost: the last command ages
   };
-  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 8, forward: 0.4, left: 0, up: 0, yaw: 0}\n"), 9.0, 0.0);
+  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 8, forward: 0.4, left: 0, up: 0, yaw: 0}\n"),
+          9.0, 0.0);
   EXPECT_GE(run.episodes(FallbackCause::InvalidJoystick), 1u);
   EXPECT_GE(run.episodes(FallbackCause::StaleJoystick), 1u);
   EXPECT_EQ(run.contacts, 0u);
@@ -152,7 +157,8 @@ TEST(NavigationStack, ImuGapIsSurvived) {
 
 TEST(NavigationStack, PushedTowardABoxStopsBeforeIt) {
   ClosedLoopRun run;
-  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 10, forward: 1.0, left: 0, up: 0, yaw: 0}\n"), 12.0, 0.0);
+  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 10, forward: 1.0, left: 0, up: 0, yaw: 0}\n"),
+          12.0, 0.0);
   EXPECT_EQ(run.contacts, 0u);
   EXPECT_LT(run.end.x(), 5.5 - 0.3);  // the box's face is at x = 5.5
   EXPECT_GT(run.end.x(), 2.0);        // and it did fly toward it
@@ -166,7 +172,8 @@ TEST(NavigationStack, WithoutUnknownInflationThePlanStartsInUnseenCellsAndTheDro
   // them; the corridor refuses a seed that is not Known Free, and the drone brakes and holds.
   ClosedLoopRun run;
   run.edit_config = [](nav::NavConfig& c) { c.map.inflation.unknown_inflation = false; };
-  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 6, forward: 0.6, left: 0, up: 0, yaw: 0}\n"), 8.0, 0.0);
+  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 6, forward: 0.6, left: 0, up: 0, yaw: 0}\n"),
+          8.0, 0.0);
   EXPECT_EQ(run.contacts, 0u);
   EXPECT_GE(run.episodes(FallbackCause::CorridorFailure), 1u);
   EXPECT_GE(run.fallbacks.planning_failures["corridor: seed_not_free"], 1u);
@@ -183,8 +190,10 @@ TEST(NavigationStack, GroundTruthSwitchIsStamped) {
 
 TEST(NavigationStack, SameSeedSameCommands) {
   ClosedLoopRun a, b;
-  a.fly(boxYard("  segments:\n    - {start_s: 1, duration_s: 3, forward: 0.5, left: 0.2, up: 0, yaw: 0.1}\n"), 4.0, 0.0);
-  b.fly(boxYard("  segments:\n    - {start_s: 1, duration_s: 3, forward: 0.5, left: 0.2, up: 0, yaw: 0.1}\n"), 4.0, 0.0);
+  a.fly(boxYard("  segments:\n    - {start_s: 1, duration_s: 3, forward: 0.5, left: 0.2, up: 0, yaw: 0.1}\n"),
+        4.0, 0.0);
+  b.fly(boxYard("  segments:\n    - {start_s: 1, duration_s: 3, forward: 0.5, left: 0.2, up: 0, yaw: 0.1}\n"),
+        4.0, 0.0);
   ASSERT_EQ(a.commands.size(), b.commands.size());
   for (std::size_t i = 0; i < a.commands.size(); ++i) {
     ASSERT_EQ(a.commands[i].body_rate, b.commands[i].body_rate) << i;

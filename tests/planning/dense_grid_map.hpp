@@ -29,7 +29,8 @@ class DenseGridMap final : public mapping::MapQuery {
   /// Window of `size` cells starting at world index `min_index`; every cell starts Unknown.
   DenseGridMap(const Vec3i& min_index, const Vec3i& size, double resolution)
       : min_(min_index), size_(size), res_(resolution) {
-    if ((size.array() <= 0).any() || !(resolution > 0.0)) throw std::invalid_argument("bad DenseGridMap window");
+    if ((size.array() <= 0).any() || !(resolution > 0.0))
+      throw std::invalid_argument("bad DenseGridMap window");
     const std::size_t n = static_cast<std::size_t>(size.x()) * size.y() * size.z();
     occupancy_.assign(n, mapping::Occupancy::Unknown);
     inflation_.assign(n, mapping::Inflation::Unknown);
@@ -59,7 +60,8 @@ class DenseGridMap final : public mapping::MapQuery {
   /// Recomputes the inflated map and the frontiers from the occupancy.
   void updateDerived(double r_occ, double r_unk) {
     std::vector<std::uint8_t> near_occupied(occupancy_.size(), 0), near_unknown(occupancy_.size(), 0);
-    const auto scatter = [&](const Vec3i& source, const std::vector<Vec3i>& offsets, std::vector<std::uint8_t>& mark) {
+    const auto scatter = [&](const Vec3i& source, const std::vector<Vec3i>& offsets,
+                             std::vector<std::uint8_t>& mark) {
       for (const Vec3i& o : offsets) {
         const Vec3i idx = source + o;
         if (inWindow(idx)) mark[linear(idx)] = 1;
@@ -81,7 +83,7 @@ class DenseGridMap final : public mapping::MapQuery {
           if (inWindow(idx) && s == mapping::Occupancy::Unknown) near_unknown[linear(idx)] = 1;
         }
     for (std::size_t i = 0; i < occupancy_.size(); ++i) {
-      inflation_[i] = near_occupied[i] ? mapping::Inflation::Occupied
+      inflation_[i] = near_occupied[i]  ? mapping::Inflation::Occupied
                       : near_unknown[i] ? mapping::Inflation::Unknown
                                         : mapping::Inflation::None;
     }
@@ -118,8 +120,9 @@ class DenseGridMap final : public mapping::MapQuery {
       for (int y = lo.y(); y <= hi.y(); ++y)
         for (int x = lo.x(); x <= hi.x(); ++x) {
           const std::size_t i = linear(Vec3i(x, y, z));
-          const bool obstacle = occupancy_[i] == mapping::Occupancy::Occupied ||
-                                (all_unknown ? occupancy_[i] == mapping::Occupancy::Unknown : frontier_[i] != 0);
+          const bool obstacle =
+              occupancy_[i] == mapping::Occupancy::Occupied ||
+              (all_unknown ? occupancy_[i] == mapping::Occupancy::Unknown : frontier_[i] != 0);
           if (obstacle) out.push_back(centerOf(Vec3i(x, y, z)));
         }
   }

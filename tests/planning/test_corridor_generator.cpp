@@ -55,7 +55,8 @@ bool ballTouchesOnlyFree(const DenseGridMap& map, const Vec3& p, double radius) 
     for (int y = lo.y(); y <= hi.y(); ++y)
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const Vec3i idx(x, y, z);
-        if (map.occupancy(idx) != Occupancy::Free && distanceToCell(p, idx, kRes) < radius - 1e-9) return false;
+        if (map.occupancy(idx) != Occupancy::Free && distanceToCell(p, idx, kRes) < radius - 1e-9)
+          return false;
       }
   return true;
 }
@@ -90,7 +91,8 @@ double distanceToSegment(const std::vector<Vec3>& points, const Vec3& a, const V
 }
 
 /// Checks every promise of an Ok corridor; returns the number of interior samples checked.
-int expectSafeCorridor(const DenseGridMap& map, const CorridorParams& params, const CorridorResult& r, Rng& rng) {
+int expectSafeCorridor(const DenseGridMap& map, const CorridorParams& params, const CorridorResult& r,
+                       Rng& rng) {
   const msgs::Corridor& c = r.corridor;
   const double h = 0.5 * kRes;
   const auto extent = [h](const msgs::Halfspace& f) { return h * f.normal.cwiseAbs().sum(); };
@@ -186,7 +188,8 @@ Outcomes runRandomCases(const CorridorParams& params, std::uint64_t seed, int ma
       if (nearest < params.seed_clearance + params.min_shrink) {
         EXPECT_EQ(r.status, CorridorStatus::SeedTooCloseToObstacle) << nearest;
       } else {
-        EXPECT_TRUE(r.ok() || r.status == CorridorStatus::FaceBudgetExceeded) << toString(r.status) << " " << nearest;
+        EXPECT_TRUE(r.ok() || r.status == CorridorStatus::FaceBudgetExceeded)
+            << toString(r.status) << " " << nearest;
       }
       if (r.ok()) {
         ++out.ok;
@@ -287,14 +290,16 @@ TEST(CorridorGenerator, NoInflationSeedsAtTheDronesSizeGetACorridor) {
         const Vec3 in_cell = (seed - map.centerOf(cell)) / kRes;
         std::ostringstream why;
         why << toString(r.status) << ": cube " << r.blocking_distance << " m away, cell offset ("
-            << offset.transpose() << "), seed at (" << in_cell.transpose() << ") cells from its cell's centre";
+            << offset.transpose() << "), seed at (" << in_cell.transpose()
+            << ") cells from its cell's centre";
         failures.push_back(why.str());
       }
     }
   }
   for (const std::string& f : failures) std::printf("  no corridor: %s\n", f.c_str());
   std::printf(
-      "  %d of %d seeds in No Inflation cells got a corridor, %d of %d at cell centres; %d of all these seeds had no "
+      "  %d of %d seeds in No Inflation cells got a corridor, %d of %d at cell centres; %d of all these "
+      "seeds had no "
       "room for the full shrink, %d corridors have reduced faces\n",
       ok, cases, centre_ok, centre_cases, without_room, reduced);
   ASSERT_GT(cases, 1500);
@@ -334,7 +339,7 @@ TEST(CorridorGenerator, EmptySurroundingsGiveTheShrunkBoxContainingTheSegment) {
   EXPECT_EQ(r.obstacle_points, 0);  // no points is not a failure: the whole box is Known Free
   ASSERT_EQ(r.corridor.faces.size(), 6u);
   const double shrink = params.drone_radius + 0.5 * kRes;
-  EXPECT_NEAR(r.corridor.faces[0].offset, b.x() + params.box_margin.x() - shrink, 1e-12);  // +x
+  EXPECT_NEAR(r.corridor.faces[0].offset, b.x() + params.box_margin.x() - shrink, 1e-12);   // +x
   EXPECT_NEAR(-r.corridor.faces[5].offset, b.z() - params.box_margin.z() + shrink, 1e-12);  // -z
   EXPECT_TRUE(r.corridor.contains(a) && r.corridor.contains(b));
 }

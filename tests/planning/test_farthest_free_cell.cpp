@@ -62,7 +62,8 @@ TEST(FindFarthestFreeCell, ReturnsTheFarthestVisibleCellOnRandomMaps) {
         const double t = (result.end - start).dot(d) / d.squaredNorm();
         EXPECT_NEAR((start + t * d - result.end).norm(), 0.0, 1e-9);
         // ... and everything from the start to it is No Inflation.
-        for (const Vec3i& c : sampledCells(start, result.end, res)) EXPECT_EQ(map.inflation(c), Inflation::None);
+        for (const Vec3i& c : sampledCells(start, result.end, res))
+          EXPECT_EQ(map.inflation(c), Inflation::None);
       }
     }
   }

@@ -78,7 +78,8 @@ TEST(JoystickMapping, LocalGoalIsYawRotatedCommandTimesLookahead) {
                  gain * mapping.shapeStick(0.3) * params.full_stick_speed.z());
     EXPECT_NEAR((g.velocity_yaw_frame - v).norm(), 0.0, 1e-12);
     // eq. (9), rotation written out by hand.
-    const Vec3 world(std::cos(yaw) * v.x() - std::sin(yaw) * v.y(), std::sin(yaw) * v.x() + std::cos(yaw) * v.y(), v.z());
+    const Vec3 world(std::cos(yaw) * v.x() - std::sin(yaw) * v.y(),
+                     std::sin(yaw) * v.x() + std::cos(yaw) * v.y(), v.z());
     EXPECT_NEAR((g.goal - (p_odom + world * 1.2)).norm(), 0.0, 1e-12) << "yaw " << yaw;
     // eq. (10).
     const double w = mapping.shapeStick(-0.7) * params.max_yaw_rate;

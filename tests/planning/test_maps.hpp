@@ -13,7 +13,8 @@ namespace slopenav::planning::testing {
 /// A Known Free window with random obstacles: solid Occupied balls, Occupied shells with an
 /// Unknown inside (what a LiDAR sees of a trunk), and Unknown blobs (unscanned space, whose
 /// borders are frontiers).
-inline DenseGridMap randomObstacleMap(Rng& rng, const Vec3i& size, double res, int solids, int shells, int unknowns) {
+inline DenseGridMap randomObstacleMap(Rng& rng, const Vec3i& size, double res, int solids, int shells,
+                                      int unknowns) {
   DenseGridMap map(Vec3i(-size.x() / 2, -size.y() / 2, 0), size, res);
   map.fill(mapping::Occupancy::Free);
   const mapping::Box w = map.windowBounds();
@@ -21,14 +22,16 @@ inline DenseGridMap randomObstacleMap(Rng& rng, const Vec3i& size, double res, i
     return Vec3(rng.uniform(w.min().x(), w.max().x()), rng.uniform(w.min().y(), w.max().y()),
                 rng.uniform(w.min().z(), w.max().z()));
   };
-  for (int i = 0; i < solids; ++i) map.setBall(randomPoint(), rng.uniform(0.03, 0.3), mapping::Occupancy::Occupied);
+  for (int i = 0; i < solids; ++i)
+    map.setBall(randomPoint(), rng.uniform(0.03, 0.3), mapping::Occupancy::Occupied);
   for (int i = 0; i < shells; ++i) {
     const Vec3 c = randomPoint();
     const double r = rng.uniform(0.2, 0.5);
     map.setBall(c, r, mapping::Occupancy::Occupied);
     map.setBall(c, r - 1.5 * res, mapping::Occupancy::Unknown);
   }
-  for (int i = 0; i < unknowns; ++i) map.setBall(randomPoint(), rng.uniform(0.15, 0.6), mapping::Occupancy::Unknown);
+  for (int i = 0; i < unknowns; ++i)
+    map.setBall(randomPoint(), rng.uniform(0.15, 0.6), mapping::Occupancy::Unknown);
   return map;
 }
 
@@ -46,7 +49,8 @@ inline double distanceToNonFreeCentre(const DenseGridMap& map, const Vec3& p, do
     for (int y = lo.y(); y <= hi.y(); ++y)
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const Vec3i idx(x, y, z);
-        if (map.occupancy(idx) != mapping::Occupancy::Free) best = std::min(best, (map.centerOf(idx) - p).norm());
+        if (map.occupancy(idx) != mapping::Occupancy::Free)
+          best = std::min(best, (map.centerOf(idx) - p).norm());
       }
   return best;
 }

@@ -21,13 +21,15 @@ namespace {
 /// start in a cube of side 2 * radius + 1; unreachable or excluded cells keep `kUnreached`.
 constexpr int kUnreached = std::numeric_limits<int>::max() / 2;
 
-std::vector<int> bruteForceSteps(const DenseGridMap& map, const Vec3i& start, int radius_cells, int connectivity) {
+std::vector<int> bruteForceSteps(const DenseGridMap& map, const Vec3i& start, int radius_cells,
+                                 int connectivity) {
   const int side = 2 * radius_cells + 1;
   const auto index = [&](const Vec3i& o) {
     return ((o.z() + radius_cells) * side + (o.y() + radius_cells)) * side + o.x() + radius_cells;
   };
   const auto allowed = [&](const Vec3i& o) {
-    if ((o.cwiseAbs().array() > radius_cells).any() || o.squaredNorm() > radius_cells * radius_cells) return false;
+    if ((o.cwiseAbs().array() > radius_cells).any() || o.squaredNorm() > radius_cells * radius_cells)
+      return false;
     return map.inWindow(start + o) && (o == Vec3i::Zero() || map.occupancy(start + o) != Occupancy::Occupied);
   };
   std::vector<int> steps(static_cast<std::size_t>(side * side * side), kUnreached);

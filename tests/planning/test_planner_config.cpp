@@ -69,12 +69,15 @@ TEST(PlannerConfig, ReadsOverrides) {
 
 TEST(PlannerConfig, RejectsValuesThatWouldBreakThePlanner) {
   expectConfigError([] { parse("joystick: {deadband: 0.5}\n"); }, {"planner.yaml", "joystick.deadband"});
-  expectConfigError([] { parse("joystick: {gain_levels: [1, 2]}\n"); }, {"joystick.gain_levels", "3 numbers"});
+  expectConfigError([] { parse("joystick: {gain_levels: [1, 2]}\n"); },
+                    {"joystick.gain_levels", "3 numbers"});
   expectConfigError([] { parse("joystick: {max_yaw_rate_deg: 200}\n"); }, {"yaw_lookahead_s", "180 degrees"});
-  expectConfigError([] { parse("path_search: {connectivity: 8}\n"); }, {"path_search.connectivity", "6 or 26"});
+  expectConfigError([] { parse("path_search: {connectivity: 8}\n"); },
+                    {"path_search.connectivity", "6 or 26"});
   expectConfigError([] { parse("path_search: {node_budget: 0}\n"); }, {"path_search.node_budget"});
   expectConfigError([] { parse("corridor: {max_faces: 5}\n"); }, {"corridor.max_faces"});
-  expectConfigError([] { parse("corridor: {box_margin: [1.5, 0.3, 1.0]}\n"); }, {"corridor.box_margin", "seed"});
+  expectConfigError([] { parse("corridor: {box_margin: [1.5, 0.3, 1.0]}\n"); },
+                    {"corridor.box_margin", "seed"});
   expectConfigError([] { parse("corridor: {obstacle_cells: everything}\n"); }, {"corridor.obstacle_cells"});
   expectConfigError([] { parse("corridor: {min_shrink: 0}\n"); }, {"corridor.min_shrink"});
   expectConfigError([] { parse("corridor: {min_shrink: 0.4}\n"); }, {"corridor.min_shrink", "drone_radius"});

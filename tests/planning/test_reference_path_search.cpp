@@ -60,7 +60,8 @@ PathSearchResult searchOnce(const DenseGridMap& map, const Vec3& from, const Loc
 bool segmentIsFree(const DenseGridMap& map, const Vec3& a, const Vec3& b) {
   const int n = static_cast<int>((b - a).norm() / 1e-4) + 1;
   for (int i = 0; i <= n; ++i) {
-    if (map.inflation(map.indexOf(a + (b - a) * (static_cast<double>(i) / n))) != Inflation::None) return false;
+    if (map.inflation(map.indexOf(a + (b - a) * (static_cast<double>(i) / n))) != Inflation::None)
+      return false;
   }
   return true;
 }
@@ -179,8 +180,8 @@ TEST(ReferencePathSearch, BothInflated) {
 TEST(ReferencePathSearch, BudgetExhaustedStartGivesNoPath) {
   PathSearchParams params;
   params.node_budget = 200;
-  const PathSearchResult r = searchOnce(windowWithUnknownBall(Vec3(0.0, 0.0, 1.5), 0.8), Vec3(0.02, 0.03, 1.5),
-                                        goalAt(Vec3(1, 0, 1.5)), params);
+  const PathSearchResult r = searchOnce(windowWithUnknownBall(Vec3(0.0, 0.0, 1.5), 0.8),
+                                        Vec3(0.02, 0.03, 1.5), goalAt(Vec3(1, 0, 1.5)), params);
   EXPECT_EQ(r.status, PathSearchStatus::StartEscapeFailed);
   EXPECT_EQ(r.start_escape.outcome, EscapeOutcome::BudgetExhausted);
   EXPECT_FALSE(r.usable());

@@ -30,11 +30,12 @@ struct Agreement {
   int polished = 0;
 
   void print(const char* what) const {
-    std::printf("[ oracle   ] %s: %zu QPs, ADMM iterations median %.0f, p99 %.0f, max %.0f, polished %d; "
-                "worst relative objective error %.2e, worst violation %.2e\n",
-                what, iterations.size(), median(iterations), quantile(iterations, 0.99),
-                *std::max_element(iterations.begin(), iterations.end()), polished, worst_relative_objective,
-                worst_violation);
+    std::printf(
+        "[ oracle   ] %s: %zu QPs, ADMM iterations median %.0f, p99 %.0f, max %.0f, polished %d; "
+        "worst relative objective error %.2e, worst violation %.2e\n",
+        what, iterations.size(), median(iterations), quantile(iterations, 0.99),
+        *std::max_element(iterations.begin(), iterations.end()), polished, worst_relative_objective,
+        worst_violation);
   }
 };
 
@@ -43,12 +44,13 @@ void compareWithIpopt(const DenseQp& qp, const ReferenceSolution& ref, const Adm
   AdmmSolver solver(qp.numVariables(), qp.numConstraints(), settings);
   ASSERT_TRUE(solver.setProblem(qp)) << solver.inputError();
   const SolveResult ours = solver.solve();
-  ASSERT_EQ(ref.outcome, Outcome::Solved) << "Ipopt failed on QP " << index << " (code " << ref.return_code << ")";
+  ASSERT_EQ(ref.outcome, Outcome::Solved)
+      << "Ipopt failed on QP " << index << " (code " << ref.return_code << ")";
   ASSERT_EQ(ours.status, SolveStatus::Solved) << "QP " << index << ": " << toString(ours.status);
   const double relative = std::abs(ours.objective - ref.objective) / std::max(1.0, std::abs(ref.objective));
   const double violation = qp.constraintViolation(solver.solution());
-  EXPECT_LT(relative, kObjectiveTolerance) << "QP " << index << ": ours " << ours.objective << ", Ipopt "
-                                           << ref.objective;
+  EXPECT_LT(relative, kObjectiveTolerance)
+      << "QP " << index << ": ours " << ours.objective << ", Ipopt " << ref.objective;
   EXPECT_LT(violation, kViolationTolerance) << "QP " << index;
   agreement.iterations.push_back(ours.iterations);
   agreement.worst_relative_objective = std::max(agreement.worst_relative_objective, relative);

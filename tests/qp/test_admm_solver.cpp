@@ -26,7 +26,8 @@ AdmmSettings tightSettings() {
 }
 
 bool bitwiseEqual(const Vector& a, const Vector& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
 
 TEST(AdmmSolver, SolvesATwoVariableQpWithAnActiveConstraint) {
@@ -146,7 +147,8 @@ TEST(AdmmSolver, WarmStartReducesIterations) {
     cold_iterations += c.iterations;
   }
   // The drift is small from one problem to the next, so the warm solver needs far fewer iterations.
-  EXPECT_LT(warm_iterations, cold_iterations / 2) << "warm " << warm_iterations << " cold " << cold_iterations;
+  EXPECT_LT(warm_iterations, cold_iterations / 2)
+      << "warm " << warm_iterations << " cold " << cold_iterations;
 }
 
 TEST(AdmmSolver, VectorUpdatesKeepTheFactorisation) {
@@ -213,8 +215,8 @@ TEST(AdmmSolver, FreePaddingRowsChangeNothing) {
     EXPECT_EQ(r1.iterations, r2.iterations);
     EXPECT_LT((plain.solution() - with_padding.solution()).cwiseAbs().maxCoeff(), 1e-12);
     for (Eigen::Index i = 0; i < m; ++i) {
-      EXPECT_NEAR(plain.dualSolution()[i], with_padding.dualSolution()[original_row[static_cast<std::size_t>(i)]],
-                  1e-12);
+      EXPECT_NEAR(plain.dualSolution()[i],
+                  with_padding.dualSolution()[original_row[static_cast<std::size_t>(i)]], 1e-12);
     }
   }
 }
@@ -308,12 +310,14 @@ TEST(AdmmSolver, PolishReachesHighAccuracyWithLooseAdmmTolerances) {
 }
 
 TEST(AdmmSettings, ValidatesTheConfiguration) {
-  const auto node = ConfigNode::fromString("rho: 0.2\ncheck_interval: 10\nadaptive_rho_interval: 30\n", "control.yaml");
+  const auto node =
+      ConfigNode::fromString("rho: 0.2\ncheck_interval: 10\nadaptive_rho_interval: 30\n", "control.yaml");
   const AdmmSettings s = AdmmSettings::fromYaml(node);
   EXPECT_DOUBLE_EQ(s.rho, 0.2);
   EXPECT_EQ(s.adaptive_rho_interval, 30);
 
-  const auto not_multiple = ConfigNode::fromString("check_interval: 10\nadaptive_rho_interval: 25\n", "control.yaml");
+  const auto not_multiple =
+      ConfigNode::fromString("check_interval: 10\nadaptive_rho_interval: 25\n", "control.yaml");
   try {
     AdmmSettings::fromYaml(not_multiple);
     FAIL() << "expected a ConfigError";
@@ -321,7 +325,8 @@ TEST(AdmmSettings, ValidatesTheConfiguration) {
     EXPECT_NE(std::string(e.what()).find("adaptive_rho_interval"), std::string::npos) << e.what();
   }
   EXPECT_THROW(AdmmSettings::fromYaml(ConfigNode::fromString("alpha: 2.5\n", "control.yaml")), ConfigError);
-  EXPECT_THROW(AdmmSettings::fromYaml(ConfigNode::fromString("rho: 10\nrho_max: 1\n", "control.yaml")), ConfigError);
+  EXPECT_THROW(AdmmSettings::fromYaml(ConfigNode::fromString("rho: 10\nrho_max: 1\n", "control.yaml")),
+               ConfigError);
   AdmmSettings bad;
   bad.sigma = 0.0;
   EXPECT_THROW(AdmmSolver(2, 1, bad), std::invalid_argument);

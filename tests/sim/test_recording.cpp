@@ -35,7 +35,8 @@ TEST(LidarLog, RoundTripIsExactAndTruncationIsReported) {
     EXPECT_EQ(got->timebase_ns, expected.timebase_ns);
     EXPECT_EQ(got->lidar_id, expected.lidar_id);
     ASSERT_EQ(got->points.size(), expected.points.size());
-    EXPECT_EQ(0, std::memcmp(got->points.data(), expected.points.data(), expected.points.size() * sizeof(msgs::LidarPoint)));
+    EXPECT_EQ(0, std::memcmp(got->points.data(), expected.points.data(),
+                             expected.points.size() * sizeof(msgs::LidarPoint)));
   }
   EXPECT_FALSE(reader.next().has_value());
   EXPECT_EQ(std::filesystem::file_size(file), 8 + 3 * 16 + 600 * 20u);

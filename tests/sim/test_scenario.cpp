@@ -33,7 +33,8 @@ TEST(Scenario, EveryBuiltInScenarioLoadsCompletely) {
 TEST(Scenario, AnUnknownKeyAnywhereIsAnError) {
   const std::string base = fixture::kRopeScenario;
   EXPECT_NO_THROW(fixture::scenarioFromText("sim_test_ok", base));
-  for (const std::string& extra : {std::string("avoidance_distanse_m: 0.3\n"), std::string("pilot_mode: x\n")}) {
+  for (const std::string& extra :
+       {std::string("avoidance_distanse_m: 0.3\n"), std::string("pilot_mode: x\n")}) {
     try {
       fixture::scenarioFromText("sim_test_bad", base + extra);
       FAIL() << "accepted " << extra;
@@ -53,7 +54,8 @@ TEST(Scenario, TheUnknownInflationRadiusIsOptionalAndChecked) {
   const Scenario given = fixture::scenarioFromText("sim_test_ok", base + "unknown_inflation_m: 0.5\n");
   ASSERT_TRUE(given.unknown_inflation_m.has_value());
   EXPECT_DOUBLE_EQ(*given.unknown_inflation_m, 0.5);
-  for (const char* bad : {"unknown_inflation_m: -0.1\n", "unknown_inflation_m: 5.1\n", "unknown_inflation_m: wide\n"}) {
+  for (const char* bad :
+       {"unknown_inflation_m: -0.1\n", "unknown_inflation_m: 5.1\n", "unknown_inflation_m: wide\n"}) {
     try {
       fixture::scenarioFromText("sim_test_bad", base + bad);
       FAIL() << "accepted " << bad;

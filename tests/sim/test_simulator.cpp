@@ -42,9 +42,9 @@ Counts run(Simulator& sim, double seconds) {
 TEST(Simulator, SensorRatesAreThoseOfTheRealDrone) {
   Simulator sim(fixture::scenarioFromText("sim_rates", fixture::kRopeScenario), config(), 1);
   const Counts c = run(sim, 2.0);
-  EXPECT_EQ(c.imu, 400);       // 200 Hz
-  EXPECT_EQ(c.lidar, 60);      // 30 Hz
-  EXPECT_EQ(c.joystick, 20);   // 10 Hz
+  EXPECT_EQ(c.imu, 400);      // 200 Hz
+  EXPECT_EQ(c.lidar, 60);     // 30 Hz
+  EXPECT_EQ(c.joystick, 20);  // 10 Hz
   // 200,000 points per second, invalid returns included.
   EXPECT_NEAR(static_cast<double>(c.lidar_points), 400000.0, 400000.0 * 0.002);
 }

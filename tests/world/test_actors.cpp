@@ -84,7 +84,8 @@ TEST(SwayingBranch, RotatesAboutItsBaseWithTheConfiguredAmplitude) {
   EXPECT_NEAR((rest.capsules[0].a - spec.base).norm(), 0.0, 1e-12);
   EXPECT_NEAR((peak.capsules[0].a - spec.base).norm(), 0.0, 1e-12);
   EXPECT_NEAR((tip_rest - spec.tip).norm(), 0.0, 1e-12);
-  const double angle = std::acos((tip_rest - spec.base).normalized().dot((tip_peak - spec.base).normalized()));
+  const double angle =
+      std::acos((tip_rest - spec.base).normalized().dot((tip_peak - spec.base).normalized()));
   EXPECT_NEAR(radToDeg(angle), 10.0, 1e-6);
   EXPECT_NEAR((tip_peak - spec.base).norm(), 2.0, 1e-12);
   EXPECT_TRUE(insideBound(peak));
@@ -102,7 +103,8 @@ actors:
     tip: [1.5, 0, 2.2]
     amplitude_deg: 12
     period_s: 3
-)", "scenario.yaml");
+)",
+                                                 "scenario.yaml");
   const auto items = root.childList("actors");
   const auto actors = actorsFromYaml(items);
   root.finish();
@@ -122,7 +124,8 @@ TEST(Actors, YamlErrorsNameTheKey) {
   };
   EXPECT_THROW(load("actors:\n  - type: dragon\n"), ConfigError);
   EXPECT_THROW(load("actors:\n  - type: person\n"), ConfigError);  // no path
-  EXPECT_THROW(load("actors:\n  - type: person\n    path: [{p: [0, 0, 0]}]\n    speed_mps: 9\n"), ConfigError);
+  EXPECT_THROW(load("actors:\n  - type: person\n    path: [{p: [0, 0, 0]}]\n    speed_mps: 9\n"),
+               ConfigError);
   EXPECT_THROW(load("actors:\n  - type: person\n    path: [{p: [0, 0, 0]}]\n    sped_mps: 1\n"), ConfigError);
   try {
     load("actors:\n  - type: person\n    path: [{p: [0, 0, 0]}]\n    height_m: 3.5\n");

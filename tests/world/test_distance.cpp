@@ -84,12 +84,14 @@ TEST(Distance, RoundConeMatchesSweptSpheres) {
 TEST(Distance, SegmentDistanceMatchesSampling) {
   Rng rng(13);
   for (int trial = 0; trial < 100; ++trial) {
-    const Vec3 a0 = randomPoint(rng, 1.0), a1 = randomPoint(rng, 1.0), b0 = randomPoint(rng, 1.0), b1 = randomPoint(rng, 1.0);
+    const Vec3 a0 = randomPoint(rng, 1.0), a1 = randomPoint(rng, 1.0), b0 = randomPoint(rng, 1.0),
+               b1 = randomPoint(rng, 1.0);
     double sampled = 1e300;
     constexpr int n = 400;
     for (int i = 0; i <= n; ++i) {
       for (int j = 0; j <= n; ++j) {
-        sampled = std::min(sampled, ((a0 + (a1 - a0) * (double(i) / n)) - (b0 + (b1 - b0) * (double(j) / n))).norm());
+        sampled = std::min(sampled,
+                           ((a0 + (a1 - a0) * (double(i) / n)) - (b0 + (b1 - b0) * (double(j) / n))).norm());
       }
     }
     const double exact = segmentDistance(a0, a1, b0, b1);

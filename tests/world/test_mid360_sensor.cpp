@@ -94,7 +94,8 @@ TEST(Mid360Sensor, OneSecondCaptureHasTheFieldOfViewRateAndLines) {
   EXPECT_EQ(lines, (std::set<int>{0, 1, 2, 3}));
   EXPECT_NEAR(el_min, -7.0, 0.1);
   EXPECT_NEAR(el_max, 52.0, 0.1);
-  for (const int n : azimuth_sectors) EXPECT_NEAR(n, 200000 / 36, 200000 / 36 * 0.05) << "360 degrees, evenly";
+  for (const int n : azimuth_sectors)
+    EXPECT_NEAR(n, 200000 / 36, 200000 / 36 * 0.05) << "360 degrees, evenly";
 }
 
 TEST(Mid360Sensor, PatternDirectionIsTheClosedFormOfItsAzimuthAndElevation) {
@@ -271,7 +272,8 @@ TEST(Mid360Sensor, CaptureFromATrajectoryMatchesThePoseCallback) {
       for (std::size_t i = 0; i < frame.points.size(); ++i) {
         const auto& p = frame.points[i];
         const auto& q = expected.points[i];
-        ASSERT_EQ(msgs::isInvalidReturn(p), msgs::isInvalidReturn(q)) << "point " << i << " of the frame at " << t0;
+        ASSERT_EQ(msgs::isInvalidReturn(p), msgs::isInvalidReturn(q))
+            << "point " << i << " of the frame at " << t0;
         EXPECT_LT((Vec3(p.x, p.y, p.z) - Vec3(q.x, q.y, q.z)).norm(), 1e-5);
         EXPECT_EQ(p.reflectivity, q.reflectivity);
         ++compared;
@@ -289,7 +291,8 @@ TEST(Mid360Sensor, FramesAreDeterministicWhateverTheCaptureOrder) {
   net.return_probability = 0.6f;
   w.meshes.push_back(net);
   const Scene scene(w);
-  const Mid360Sensor a(Mid360SensorConfig{}, scene, 42), b(Mid360SensorConfig{}, scene, 42), c(Mid360SensorConfig{}, scene, 43);
+  const Mid360Sensor a(Mid360SensorConfig{}, scene, 42), b(Mid360SensorConfig{}, scene, 42),
+      c(Mid360SensorConfig{}, scene, 43);
   const TimeNs p = a.framePeriod();
   const auto a1 = a.capture(0, p, still(), 0);
   const auto a2 = a.capture(p, 2 * p, still(), 0);
@@ -321,7 +324,8 @@ TEST(Mid360Sensor, ConfigLoadsAndRejectsBadValues) {
   EXPECT_THROW(parse("sensor:\n  range_noise_sigma: 0.03\n"), ConfigError);  // unknown key
   EXPECT_THROW(parse("sensor:\n  range_noise_sigma_m: -1\n"), ConfigError);
   EXPECT_THROW(parse("sensor:\n  max_range_at_10pct_m: 80\n  max_range_at_80pct_m: 70\n"), ConfigError);
-  EXPECT_THROW(parse("sensor:\n  blind_zone: {distance_m: [0.5, 0.2], invalid_ratio: [0.8, 0.1]}\n"), ConfigError);
+  EXPECT_THROW(parse("sensor:\n  blind_zone: {distance_m: [0.5, 0.2], invalid_ratio: [0.8, 0.1]}\n"),
+               ConfigError);
   EXPECT_THROW(parse("sensor:\n  blind_zone: {distance_m: [0.1, 1.0], invalid_ratio: [0.8]}\n"), ConfigError);
   EXPECT_THROW(parse("extrinsic:\n  rpy_deg: [0, 0]\n"), ConfigError);
   try {

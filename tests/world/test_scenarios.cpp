@@ -22,9 +22,9 @@ struct Expected {
 // Trajectory lengths from the paper: the narrow-environment test (~99.46 m) and the Table of field
 // tests. `dynamic` hovers; `mavic-bench` has no published length.
 constexpr Expected kScenarios[] = {
-    {"narrow", 99.46},       {"dynamic", 0.0},       {"field-nd3", 133.49},  {"field-nd6", 79.31},
-    {"field-yiu-hing", 425.99}, {"field-bnd1", 274.68}, {"field-bnd2", 154.34}, {"field-nd11", 186.18},
-    {"mavic-bench", 0.0},
+    {"narrow", 99.46},      {"dynamic", 0.0},           {"field-nd3", 133.49},
+    {"field-nd6", 79.31},   {"field-yiu-hing", 425.99}, {"field-bnd1", 274.68},
+    {"field-bnd2", 154.34}, {"field-nd11", 186.18},     {"mavic-bench", 0.0},
 };
 
 constexpr double kRouteClearance = 0.4;  // m, from every static obstacle
@@ -38,7 +38,8 @@ std::filesystem::path scenarioFile(const std::string& name) {
 TEST(Scenarios, EveryScenarioFileIsABuiltInScenario) {
   std::set<std::string> expected, found;
   for (const auto& s : kScenarios) expected.insert(s.name);
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(SLOPENAV_CONFIG_DIR) / "scenarios")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(SLOPENAV_CONFIG_DIR) / "scenarios")) {
     if (entry.path().extension() == ".yaml") found.insert(entry.path().stem().string());
   }
   EXPECT_EQ(found, expected);
@@ -60,7 +61,8 @@ TEST_P(ScenarioRoute, LoadsAndItsRouteIsFlyable) {
   EXPECT_EQ(route.front(), spec.start_position);
 
   if (expected.route_length_m > 0.0) {
-    EXPECT_NEAR(polylineLength(route) / expected.route_length_m, 1.0, 0.05) << "route length " << polylineLength(route);
+    EXPECT_NEAR(polylineLength(route) / expected.route_length_m, 1.0, 0.05)
+        << "route length " << polylineLength(route);
   }
   const NearestObstacle at_start = scene.nearest(spec.start_position, 2.0, 0);
   EXPECT_GT(at_start.distance, kRouteClearance) << "start touches " << toString(at_start.kind);
@@ -80,8 +82,8 @@ TEST_P(ScenarioRoute, LoadsAndItsRouteIsFlyable) {
     }
   }
   EXPECT_GE(closest.distance, kRouteClearance)
-      << expected.name << ": the route passes " << closest.distance << " m from a " << toString(closest.kind) << " at ("
-      << where.transpose() << ")";
+      << expected.name << ": the route passes " << closest.distance << " m from a " << toString(closest.kind)
+      << " at (" << where.transpose() << ")";
   // The inspection does come close to the structures (it is not a flight in the open).
   if (expected.route_length_m > 100.0) {
     EXPECT_LT(closest.distance, 1.0) << expected.name;

@@ -13,7 +13,8 @@ using namespace slopenav::world;
 
 namespace {
 
-TriangleMesh quad(ObjectKind kind, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, float p = 1.0f) {
+TriangleMesh quad(ObjectKind kind, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
+                  float p = 1.0f) {
   TriangleMesh m;
   m.kind = kind;
   m.reflectivity = 0.5f;
@@ -64,17 +65,19 @@ NearestObstacle bruteForceNearest(const World& w, const Vec3& p) {
   for (std::size_t i = 0; i < w.meshes.size(); ++i) {
     const auto& m = w.meshes[i];
     for (const auto& t : m.triangles) {
-      const Vec3 q = closestPointOnTriangle(p, m.vertices[t[0]].cast<double>(), m.vertices[t[1]].cast<double>(),
-                                            m.vertices[t[2]].cast<double>());
+      const Vec3 q = closestPointOnTriangle(p, m.vertices[t[0]].cast<double>(),
+                                            m.vertices[t[1]].cast<double>(), m.vertices[t[2]].cast<double>());
       if ((q - p).norm() < best.distance) best = {(q - p).norm(), q, m.kind, static_cast<std::uint32_t>(i)};
     }
   }
   for (std::size_t i = 0; i < w.curves.size(); ++i) {
     const auto& c = w.curves[i];
     for (std::size_t k = 0; k + 1 < c.points.size(); ++k) {
-      const SurfacePoint sp = closestOnRoundCone(p, c.points[k].position.cast<double>(), c.points[k].radius,
-                                                 c.points[k + 1].position.cast<double>(), c.points[k + 1].radius);
-      if (sp.distance < best.distance) best = {sp.distance, sp.point, c.kind, w.firstCurveId() + static_cast<std::uint32_t>(i)};
+      const SurfacePoint sp =
+          closestOnRoundCone(p, c.points[k].position.cast<double>(), c.points[k].radius,
+                             c.points[k + 1].position.cast<double>(), c.points[k + 1].radius);
+      if (sp.distance < best.distance)
+        best = {sp.distance, sp.point, c.kind, w.firstCurveId() + static_cast<std::uint32_t>(i)};
     }
   }
   return best;
@@ -129,7 +132,8 @@ TEST(Scene, OneCentimetreWireAtTenMetresIsHitExactlyWithinItsRadius) {
     const double expected = std::sqrt(100.0 - std::pow(k * radius, 2)) - radius * std::sqrt(1.0 - k * k);
     EXPECT_NEAR(hit->distance, expected, 1e-3);  // float precision of a grazing hit
   }
-  for (const double k : {1.02, 1.5, 3.0}) EXPECT_FALSE(beamPassingAt(k * radius).has_value()) << "offset " << k << " radii";
+  for (const double k : {1.02, 1.5, 3.0})
+    EXPECT_FALSE(beamPassingAt(k * radius).has_value()) << "offset " << k << " radii";
 }
 
 TEST(Scene, LongTaperedBentBranchIsHitWhereSphereTracingMeetsItsSurface) {
@@ -138,7 +142,9 @@ TEST(Scene, LongTaperedBentBranchIsHitWhereSphereTracingMeetsItsSurface) {
   Curve branch;
   branch.kind = ObjectKind::Branch;
   branch.reflectivity = 0.3f;
-  branch.points = {{Vec3f(0, 0, 0), 0.04f}, {Vec3f(0.6f, 0.1f, 0.9f), 0.03f}, {Vec3f(0.8f, 0.5f, 1.8f), 0.02f},
+  branch.points = {{Vec3f(0, 0, 0), 0.04f},
+                   {Vec3f(0.6f, 0.1f, 0.9f), 0.03f},
+                   {Vec3f(0.8f, 0.5f, 1.8f), 0.02f},
                    {Vec3f(0.5f, 0.9f, 2.6f), 0.01f}};
   World w;
   w.curves.push_back(branch);
@@ -149,7 +155,9 @@ TEST(Scene, LongTaperedBentBranchIsHitWhereSphereTracingMeetsItsSurface) {
     for (std::size_t k = 0; k + 1 < branch.points.size(); ++k) {
       const auto& a = branch.points[k];
       const auto& b = branch.points[k + 1];
-      d = std::min(d, closestOnRoundCone(p, a.position.cast<double>(), a.radius, b.position.cast<double>(), b.radius).distance);
+      d = std::min(
+          d, closestOnRoundCone(p, a.position.cast<double>(), a.radius, b.position.cast<double>(), b.radius)
+                 .distance);
     }
     return d;
   };
@@ -162,7 +170,8 @@ TEST(Scene, LongTaperedBentBranchIsHitWhereSphereTracingMeetsItsSurface) {
     const double u = rng.uniform();
     const Vec3 a = branch.points[k].position.cast<double>(), b = branch.points[k + 1].position.cast<double>();
     const double r = branch.points[k].radius + u * (branch.points[k + 1].radius - branch.points[k].radius);
-    const Vec3 target = a + u * (b - a) + 1.5 * r * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const Vec3 target =
+        a + u * (b - a) + 1.5 * r * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
     const Vec3 dir = (target - origin).normalized();
     // Sphere tracing on the exact signed distance; `closest` is the ray's closest approach.
     double t = 0.0, closest = std::numeric_limits<double>::infinity();
@@ -191,7 +200,8 @@ TEST(Scene, LongTaperedBentBranchIsHitWhereSphereTracingMeetsItsSurface) {
 
 TEST(Scene, HitDistanceOnAPlaneIsExact) {
   World w;
-  w.meshes.push_back(quad(ObjectKind::Box, Vec3(5, -10, -10), Vec3(5, 10, -10), Vec3(5, 10, 10), Vec3(5, -10, 10)));
+  w.meshes.push_back(
+      quad(ObjectKind::Box, Vec3(5, -10, -10), Vec3(5, 10, -10), Vec3(5, 10, 10), Vec3(5, -10, 10)));
   const Scene scene(w);
   Rng rng(5);
   for (int i = 0; i < 100; ++i) {
@@ -202,13 +212,15 @@ TEST(Scene, HitDistanceOnAPlaneIsExact) {
     EXPECT_EQ(hit->object_id, 0u);
   }
   EXPECT_FALSE(scene.intersect(Vec3::Zero(), Vec3::UnitX(), 4.9, 0, 0).has_value()) << "beyond max range";
-  EXPECT_FALSE(scene.intersect(Vec3::Zero(), -Vec3::UnitX(), 100.0, 0, 0).has_value()) << "the sky returns nothing";
+  EXPECT_FALSE(scene.intersect(Vec3::Zero(), -Vec3::UnitX(), 100.0, 0, 0).has_value())
+      << "the sky returns nothing";
 }
 
 TEST(Scene, PartialOccluderLetsThroughTheConfiguredShareDeterministically) {
   // A net (p = 0.6) in front of a solid wall: beams echo from the net or pass to the wall.
   World w;
-  w.meshes.push_back(quad(ObjectKind::Net, Vec3(2, -5, -5), Vec3(2, 5, -5), Vec3(2, 5, 5), Vec3(2, -5, 5), 0.6f));
+  w.meshes.push_back(
+      quad(ObjectKind::Net, Vec3(2, -5, -5), Vec3(2, 5, -5), Vec3(2, 5, 5), Vec3(2, -5, 5), 0.6f));
   w.meshes.push_back(quad(ObjectKind::Box, Vec3(4, -5, -5), Vec3(4, 5, -5), Vec3(4, 5, 5), Vec3(4, -5, 5)));
   const Scene scene(w);
   Rng rng(6);
@@ -248,7 +260,8 @@ TEST(Scene, BodyClearanceDetectsContactWithAThinRope) {
   // A body of 5 spheres approaching the rope sideways.
   auto bodyAt = [&](double y) {
     std::vector<Sphere> s;
-    for (const double dx : {-0.16, -0.08, 0.0, 0.08, 0.16}) s.push_back({Vec3(dx, y, 2.0), dx == 0.0 ? body : 0.08});
+    for (const double dx : {-0.16, -0.08, 0.0, 0.08, 0.16})
+      s.push_back({Vec3(dx, y, 2.0), dx == 0.0 ? body : 0.08});
     return s;
   };
   const BodyContact far = scene.bodyClearance(bodyAt(1.0), 0);
@@ -294,8 +307,8 @@ TEST(Scene, ConcurrentQueriesGiveTheSameAnswers) {
     Rng rng(9);
     for (int i = 0; i < 2000; ++i) {
       const Vec3 p(rng.uniform(-6, 6), rng.uniform(-6, 6), rng.uniform(-6, 6));
-      const auto hit = scene.intersect(p, Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), 0.3).normalized(), 30.0,
-                                       static_cast<std::uint64_t>(i), 0);
+      const auto hit = scene.intersect(p, Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), 0.3).normalized(),
+                                       30.0, static_cast<std::uint64_t>(i), 0);
       out.push_back(hit ? hit->distance : -1.0);
       out.push_back(scene.nearest(p, 30.0, 0).distance);
     }
@@ -314,7 +327,8 @@ TEST(Scene, RejectsBadGeometryAndRays) {
   bad.curves.push_back(wire(Vec3(0, 0, 0), Vec3(1, 0, 0), 0.0));
   EXPECT_THROW(Scene{bad}, std::invalid_argument);
   World bad_index;
-  bad_index.meshes.push_back(quad(ObjectKind::Box, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)));
+  bad_index.meshes.push_back(
+      quad(ObjectKind::Box, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)));
   bad_index.meshes[0].triangles.push_back({0, 1, 7});
   EXPECT_THROW(Scene{bad_index}, std::invalid_argument);
   World ok;

@@ -42,8 +42,9 @@ bool sameWorld(const World& a, const World& b) {
   for (std::size_t i = 0; i < a.meshes.size(); ++i) {
     const auto& m = a.meshes[i];
     const auto& n = b.meshes[i];
-    if (m.kind != n.kind || m.reflectivity != n.reflectivity || m.return_probability != n.return_probability ||
-        m.vertices.size() != n.vertices.size() || m.triangles != n.triangles ||
+    if (m.kind != n.kind || m.reflectivity != n.reflectivity ||
+        m.return_probability != n.return_probability || m.vertices.size() != n.vertices.size() ||
+        m.triangles != n.triangles ||
         std::memcmp(m.vertices.data(), n.vertices.data(), m.vertices.size() * sizeof(Vec3f)) != 0) {
       return false;
     }
@@ -104,9 +105,10 @@ TEST(WorldGenerator, ElementsHaveTheirSpecifiedSizes) {
   // Branches taper down to the 1.5 cm tips; trunks stay within their range.
   EXPECT_NEAR(thinnest_branch, 0.015, 1e-6);
   EXPECT_LE(thickest_trunk, 0.35 + 1e-6);
-  for (const ObjectKind k : {ObjectKind::Terrain, ObjectKind::Trunk, ObjectKind::Branch, ObjectKind::Foliage, ObjectKind::Vine,
-                             ObjectKind::Post, ObjectKind::WireRope, ObjectKind::Net, ObjectKind::ScaffoldRod, ObjectKind::Box,
-                             ObjectKind::Stone, ObjectKind::Stairs}) {
+  for (const ObjectKind k :
+       {ObjectKind::Terrain, ObjectKind::Trunk, ObjectKind::Branch, ObjectKind::Foliage, ObjectKind::Vine,
+        ObjectKind::Post, ObjectKind::WireRope, ObjectKind::Net, ObjectKind::ScaffoldRod, ObjectKind::Box,
+        ObjectKind::Stone, ObjectKind::Stairs}) {
     EXPECT_GT(counts[static_cast<int>(k)], 0) << "no " << toString(k);
   }
   // Five barrier posts (20 m at 5 m spacing).
@@ -164,12 +166,14 @@ TEST(WorldGenerator, KeepsTheRouteClearOfTrunksCanopyAndThinBranches) {
     double closest = 1e9;
     for (std::size_t i = 0; i + 1 < spec.route.size(); ++i) {
       for (double u = 0; u < 1.0; u += 0.01) {
-        closest = std::min(closest, scene.nearest(spec.route[i] + u * (spec.route[i + 1] - spec.route[i]), 5.0, 0).distance);
+        closest = std::min(
+            closest, scene.nearest(spec.route[i] + u * (spec.route[i + 1] - spec.route[i]), 5.0, 0).distance);
       }
     }
     return closest;
   };
-  EXPECT_GE(closestApproach({ObjectKind::Trunk, ObjectKind::Foliage, ObjectKind::Stone}), spec.route_margin_m - 1e-3);
+  EXPECT_GE(closestApproach({ObjectKind::Trunk, ObjectKind::Foliage, ObjectKind::Stone}),
+            spec.route_margin_m - 1e-3);
   const double thin = closestApproach({ObjectKind::Branch, ObjectKind::Vine});
   EXPECT_GE(thin, spec.thin_margin_m - 1e-3);
   // Thin branches and vines do come closer than the canopy (pruning leaves no wide tunnel).
@@ -184,7 +188,8 @@ barriers:
   - {from: [-5, 0], to: [5, 0], post_spacing_m: 2.5, net_return_probability: 0.65}
 boxes:
   - {position: [0, -3], size_m: [1, 1, 1], yaw_deg: 30}
-)", "scenario.yaml");
+)",
+                                                 "scenario.yaml");
   const WorldSpec spec = WorldSpec::fromYaml(node);
   node.finish();
   EXPECT_NEAR(radToDeg(spec.terrain.inclination), 25.0, 1e-12);

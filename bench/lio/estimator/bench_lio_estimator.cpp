@@ -1,10 +1,10 @@
 #include "bench_lio_estimator.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <spdlog/spdlog.h>
 
 #include "lio_bench_flights.hpp"
 #include "lio_sim_flight.hpp"
@@ -23,7 +23,9 @@ nlohmann::json summaryJson(const std::vector<double>& samples) {
 }
 
 // JSON has no NaN: a figure that could not be computed is null.
-nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json finiteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 double ratio(std::size_t numerator, std::size_t denominator) {
   return denominator > 0 ? static_cast<double>(numerator) / static_cast<double>(denominator) : 0.0;
@@ -48,7 +50,9 @@ nlohmann::json flightJson(const LioBenchFlight& f, const LioSimFlight& r, std::u
       {"odometry_position_error_m",
        {{"median", finiteOrNull(median(r.odometry_errors_m))},
         {"p95", finiteOrNull(quantile(r.odometry_errors_m, 0.95))},
-        {"max", finiteOrNull(r.odometry_errors_m.empty() ? kNaN : *std::max_element(r.odometry_errors_m.begin(), r.odometry_errors_m.end()))}}},
+        {"max", finiteOrNull(r.odometry_errors_m.empty() ? kNaN
+                                                         : *std::max_element(r.odometry_errors_m.begin(),
+                                                                             r.odometry_errors_m.end()))}}},
       {"scan_ms", summaryJson(s.scan_ms)},
       {"registration_ms_median", finiteOrNull(median(s.registration_ms))},
       {"map_ms_median", finiteOrNull(median(s.map_ms))},
@@ -87,8 +91,8 @@ nlohmann::json benchLioEstimator(const LioEstimatorBenchOptions& options) {
     spdlog::info("bench lio: {} flight ({}), {:.0f} s", f.name, f.scenario.name, toSeconds(f.duration));
     const LioSimFlight r = flyLioOnSimulator(f.scenario, sim_config, lio_config, options.seed, f.duration);
     flights.push_back(flightJson(f, r, options.seed));
-    spdlog::info("bench lio: {}: {:.1f} m, ATE {:.4f} m, drift {:.3f} %, scan median {:.2f} ms", f.name, r.length_m,
-                 r.error.ate_rmse_m, r.error.drift_percent, median(r.stats.scan_ms));
+    spdlog::info("bench lio: {}: {:.1f} m, ATE {:.4f} m, drift {:.3f} %, scan median {:.2f} ms", f.name,
+                 r.length_m, r.error.ate_rmse_m, r.error.drift_percent, median(r.stats.scan_ms));
     if (!options.tum_dir.empty()) {
       writeTum(options.tum_dir / (f.name + "_estimate.tum"), r.estimate);
       writeTum(options.tum_dir / (f.name + "_truth.tum"), r.truth);
@@ -98,7 +102,8 @@ nlohmann::json benchLioEstimator(const LioEstimatorBenchOptions& options) {
     worst_drift = std::isnan(r.error.drift_percent) ? kNaN : std::max(worst_drift, r.error.drift_percent);
     lowest_rate = std::min(lowest_rate, r.odometryRateHz());
     scan_ms.insert(scan_ms.end(), r.stats.scan_ms.begin(), r.stats.scan_ms.end());
-    latency_ms.insert(latency_ms.end(), r.stats.odometry_latency_ms.begin(), r.stats.odometry_latency_ms.end());
+    latency_ms.insert(latency_ms.end(), r.stats.odometry_latency_ms.begin(),
+                      r.stats.odometry_latency_ms.end());
   }
   const Summary latency = summarize(latency_ms);
   return {

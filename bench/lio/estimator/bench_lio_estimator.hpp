@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 namespace slopenav::bench {

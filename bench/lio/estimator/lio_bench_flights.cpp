@@ -69,7 +69,9 @@ LioBenchFlight aggressiveFlight(const std::filesystem::path& config_dir) {
   f.scenario = sim::Scenario::load(sim::resolveScenario("field-yiu-hing", config_dir));
   world::ScenarioWorldSpec& spec = f.scenario.world;
   const world::TerrainField terrain(spec.world.terrain, spec.seed);
-  const auto above_ground = [&](double x, double y) { return Vec3(x, y, terrain.height(x, y) + kAggressiveHeightM); };
+  const auto above_ground = [&](double x, double y) {
+    return Vec3(x, y, terrain.height(x, y) + kAggressiveHeightM);
+  };
 
   spec.start_position = above_ground(-2.0, 24.0);
   spec.start_yaw = degToRad(90.0);
@@ -92,7 +94,8 @@ LioBenchFlight aggressiveFlight(const std::filesystem::path& config_dir) {
   pilot.arrival_radius_m = 1.0;  // a fast pilot cuts the corners
   hoverFirst(pilot);
   f.duration = flightTime(f.scenario);
-  f.description = "field-yiu-hing: zig-zag over the 28 deg landslide slope at 3 m/s with full-stick yaw in the turns";
+  f.description =
+      "field-yiu-hing: zig-zag over the 28 deg landslide slope at 3 m/s with full-stick yaw in the turns";
   return f;
 }
 

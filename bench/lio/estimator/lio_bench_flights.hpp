@@ -32,6 +32,7 @@ LioBenchFlight inspectionFlight(const std::filesystem::path& config_dir);
 LioBenchFlight aggressiveFlight(const std::filesystem::path& config_dir);
 
 /// Both flights (inspection first), each cut to at most `max_duration_s` of flight (<= 0: whole).
-std::vector<LioBenchFlight> lioBenchFlights(const std::filesystem::path& config_dir, double max_duration_s = 0.0);
+std::vector<LioBenchFlight> lioBenchFlights(const std::filesystem::path& config_dir,
+                                            double max_duration_s = 0.0);
 
 }  // namespace slopenav::bench

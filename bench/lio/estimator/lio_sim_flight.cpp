@@ -19,7 +19,8 @@ constexpr double kControlRateHz = 100.0;
 double LioSimFlight::odometryRateHz() const {
   if (odometry_outputs < 2 || last_odometry <= first_odometry) return 0.0;
   // In integer nanoseconds: outputs exactly 5 ms apart then give exactly 200 Hz.
-  return static_cast<double>(odometry_outputs - 1) * 1e9 / static_cast<double>(last_odometry - first_odometry);
+  return static_cast<double>(odometry_outputs - 1) * 1e9 /
+         static_cast<double>(last_odometry - first_odometry);
 }
 
 LioSimFlight flyLioOnSimulator(const sim::Scenario& scenario, const sim::SimulatorConfig& sim_config,
@@ -46,17 +47,20 @@ LioSimFlight flyLioOnSimulator(const sim::Scenario& scenario, const sim::Simulat
   std::vector<StampedPose> odometry;
   odometry.reserve(static_cast<std::size_t>(toSeconds(duration) * 200.0) + 16);
   const TimeNs start = sim.now();
-  sim::flyUnassisted(sim, duration, kControlRateHz, [&](const sim::Simulator& s, const sim::SensorOutputs& out) {
-    record_truth(s);
-    if (out.imu) {
-      if (const auto odom = lio.addImu(*out.imu)) odometry.push_back({odom->stamp, {odom->position, odom->orientation}});
-      lio.process();
-      // Nobody maps here: the registered frames are taken so that none piles up (or is counted lost).
-      while (lio.takeRegisteredFrame()) {
-      }
-    }
-    if (out.lidar) lio.addLidar(*out.lidar);
-  });
+  sim::flyUnassisted(sim, duration, kControlRateHz,
+                     [&](const sim::Simulator& s, const sim::SensorOutputs& out) {
+                       record_truth(s);
+                       if (out.imu) {
+                         if (const auto odom = lio.addImu(*out.imu))
+                           odometry.push_back({odom->stamp, {odom->position, odom->orientation}});
+                         lio.process();
+                         // Nobody maps here: the registered frames are taken so that none piles up (or is
+                         // counted lost).
+                         while (lio.takeRegisteredFrame()) {
+                         }
+                       }
+                       if (out.lidar) lio.addLidar(*out.lidar);
+                     });
   flight.flight_s = toSeconds(sim.now() - start);
   flight.contacts = sim.contacts().size();
 

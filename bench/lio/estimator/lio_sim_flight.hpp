@@ -28,13 +28,13 @@ struct LioSimFlight {
   lio::LioStats stats;
   std::size_t odometry_outputs = 0;
   TimeNs first_odometry = 0, last_odometry = 0;
-  double flight_s = 0.0;          ///< simulated time flown
-  double length_m = 0.0;          ///< true path length
-  double max_speed_mps = 0.0;     ///< true, of the body origin
-  double max_yaw_rate = 0.0;      ///< true body yaw rate, rad/s
-  double max_body_rate = 0.0;     ///< true |body rate|, rad/s
-  std::size_t contacts = 0;       ///< body contacts with the world (the flight is unassisted)
-  double wall_s = 0.0;            ///< wall time of simulator and odometry together
+  double flight_s = 0.0;       ///< simulated time flown
+  double length_m = 0.0;       ///< true path length
+  double max_speed_mps = 0.0;  ///< true, of the body origin
+  double max_yaw_rate = 0.0;   ///< true body yaw rate, rad/s
+  double max_body_rate = 0.0;  ///< true |body rate|, rad/s
+  std::size_t contacts = 0;    ///< body contacts with the world (the flight is unassisted)
+  double wall_s = 0.0;         ///< wall time of simulator and odometry together
 
   /// Outputs per second between the first and the last odometry output.
   double odometryRateHz() const;

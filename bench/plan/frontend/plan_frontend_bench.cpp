@@ -48,7 +48,8 @@ class CollectTimingMap final : public mapping::MapQuery {
   mapping::Occupancy occupancy(const Vec3i& idx) const override { return map_.occupancy(idx); }
   mapping::Inflation inflation(const Vec3i& idx) const override { return map_.inflation(idx); }
   bool isFrontier(const Vec3i& idx) const override { return map_.isFrontier(idx); }
-  void collectObstacleCells(const mapping::Box& box, ObstacleCells which, std::vector<Vec3>& out) const override {
+  void collectObstacleCells(const mapping::Box& box, ObstacleCells which,
+                            std::vector<Vec3>& out) const override {
     const Stopwatch watch;
     map_.collectObstacleCells(box, which, out);
     collect_ms_ += watch.elapsedMs();
@@ -72,7 +73,8 @@ struct CorridorTimes {
   std::map<std::string, int> status;
 };
 
-void addTimes(nlohmann::json& j, const std::string& prefix, const std::string& suffix, const std::vector<double>& ms) {
+void addTimes(nlohmann::json& j, const std::string& prefix, const std::string& suffix,
+              const std::vector<double>& ms) {
   const Summary s = summarize(ms);
   j[prefix + "_ms_median" + suffix] = s.median;
   j[prefix + "_ms_p99" + suffix] = s.p99;
@@ -83,7 +85,10 @@ void addTimes(nlohmann::json& j, const std::string& prefix, const std::string& s
 
 struct FrontendTimer::State {
   State(const planning::PlannerConfig& config, int reps)
-      : repetitions(reps), joystick(config.joystick), path_search(config.path_search), corridor(config.corridor) {}
+      : repetitions(reps),
+        joystick(config.joystick),
+        path_search(config.path_search),
+        corridor(config.corridor) {}
 
   void timeCorridor(const FrontendProblem& p, ObstacleCells which, CorridorTimes& out) {
     CollectTimingMap map(*p.map);
@@ -126,7 +131,8 @@ FrontendTimer::~FrontendTimer() = default;
 void FrontendTimer::add(const FrontendProblem& p) {
   State& s = *state_;
   ++s.problems;
-  const planning::LocalGoal goal = s.joystick.map(p.joystick, p.odometry.position, yawOf(p.odometry.orientation));
+  const planning::LocalGoal goal =
+      s.joystick.map(p.joystick, p.odometry.position, yawOf(p.odometry.orientation));
   s.path_ms.push_back(problemMs(s.repetitions, s.scratch, [&] {
     s.path_search.search(*p.map, p.odometry.position, goal, p.odometry.stamp, s.path);
   }));
@@ -179,23 +185,23 @@ nlohmann::json FrontendTimer::report() const {
   j["sfc_reduced_corridors"] = s.reduced_corridors;
   if (!s.min_applied_shrink.empty()) {
     j["sfc_min_applied_shrink_median"] = median(s.min_applied_shrink);
-    j["sfc_min_applied_shrink_min"] = *std::min_element(s.min_applied_shrink.begin(), s.min_applied_shrink.end());
+    j["sfc_min_applied_shrink_min"] =
+        *std::min_element(s.min_applied_shrink.begin(), s.min_applied_shrink.end());
   }
   j["sfc_status"] = frontier.status;
   j["sfc_status_all_unknown"] = unknown.status;
   return j;
 }
 
-
-nlohmann::json benchFrontend(const std::vector<FrontendProblem>& problems, const planning::PlannerConfig& config,
-                             int repetitions) {
+nlohmann::json benchFrontend(const std::vector<FrontendProblem>& problems,
+                             const planning::PlannerConfig& config, int repetitions) {
   FrontendTimer timer(config, repetitions);
   for (const FrontendProblem& p : problems) timer.add(p);
   return timer.report();
 }
 
-nlohmann::json benchFrontendSynthetic(const planning::PlannerConfig& config, const SyntheticFlightOptions& options,
-                                      int repetitions) {
+nlohmann::json benchFrontendSynthetic(const planning::PlannerConfig& config,
+                                      const SyntheticFlightOptions& options, int repetitions) {
   const SyntheticFlight flight(options);
   nlohmann::json j = benchFrontend(flight.problems(), config, repetitions);
   j["flight"] = flight.describe();

@@ -5,9 +5,8 @@
 
 #include <cstdint>
 #include <memory>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "slopenav/mapping/map_query.hpp"
 #include "slopenav/msgs/joystick.hpp"
@@ -43,8 +42,8 @@ class FrontendTimer {
 };
 
 /// A FrontendTimer over a list of problems.
-nlohmann::json benchFrontend(const std::vector<FrontendProblem>& problems, const planning::PlannerConfig& config,
-                             int repetitions);
+nlohmann::json benchFrontend(const std::vector<FrontendProblem>& problems,
+                             const planning::PlannerConfig& config, int repetitions);
 
 /// A synthetic dense-vegetation flight: a sloped forest floor with trunks, branches and shrubs,
 /// mapped by ray casting the Mid-360 scan pattern from viewpoints along a trail, with one map
@@ -75,7 +74,7 @@ class SyntheticFlight {
 };
 
 /// benchFrontend on a SyntheticFlight, with the flight described in the output.
-nlohmann::json benchFrontendSynthetic(const planning::PlannerConfig& config, const SyntheticFlightOptions& options,
-                                      int repetitions);
+nlohmann::json benchFrontendSynthetic(const planning::PlannerConfig& config,
+                                      const SyntheticFlightOptions& options, int repetitions);
 
 }  // namespace slopenav::bench

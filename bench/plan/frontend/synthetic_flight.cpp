@@ -39,9 +39,7 @@ double floorHeight(double x, double y) { return 0.12 * x + 0.15 * std::sin(0.8 *
 Vec3 trailPoint(double x) { return {x, 0.0, floorHeight(x, 0.0) + kFlightHeight}; }
 
 /// Distance from p to the trail line (approximated by the vertical offset from its height).
-double distanceToTrail(const Vec3& p) {
-  return std::hypot(p.y(), p.z() - trailPoint(p.x()).z());
-}
+double distanceToTrail(const Vec3& p) { return std::hypot(p.y(), p.z() - trailPoint(p.x()).z()); }
 
 double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 d = b - a;
@@ -83,7 +81,8 @@ class SolidGrid {
         }
   }
   static bool inside(const Vec3i& idx) {
-    return (idx.array() >= kWindowMin.array()).all() && (idx.array() < (kWindowMin + kWindowSize).array()).all();
+    return (idx.array() >= kWindowMin.array()).all() &&
+           (idx.array() < (kWindowMin + kWindowSize).array()).all();
   }
   static std::size_t linear(const Vec3i& idx) {
     const Vec3i l = idx - kWindowMin;
@@ -106,8 +105,9 @@ SolidGrid makeForest(Rng& rng) {
     for (int k = 0; k < branches; ++k) {
       const Vec3 from = groundAt(x, y) + Vec3(0, 0, rng.uniform(1.0, 3.5));
       const double azimuth = rng.uniform(0.0, 2.0 * kPi), elevation = rng.uniform(-0.3, 0.6);
-      const Vec3 to = from + rng.uniform(0.6, 1.8) * Vec3(std::cos(azimuth) * std::cos(elevation),
-                                                          std::sin(azimuth) * std::cos(elevation), std::sin(elevation));
+      const Vec3 to =
+          from + rng.uniform(0.6, 1.8) * Vec3(std::cos(azimuth) * std::cos(elevation),
+                                              std::sin(azimuth) * std::cos(elevation), std::sin(elevation));
       if (distanceToTrail(to) < 1.0 || distanceToTrail(0.5 * (from + to)) < 1.0) continue;
       world.addCapsule(from, to, rng.uniform(0.015, 0.05));
     }
@@ -120,7 +120,8 @@ SolidGrid makeForest(Rng& rng) {
   }
   // Vines hanging beside the trail.
   for (int i = 0; i < 12; ++i) {
-    const double x = rng.uniform(kTrailStart, kTrailEnd), y = (rng.uniform() < 0.5 ? -1.0 : 1.0) * rng.uniform(1.0, 2.0);
+    const double x = rng.uniform(kTrailStart, kTrailEnd),
+                 y = (rng.uniform() < 0.5 ? -1.0 : 1.0) * rng.uniform(1.0, 2.0);
     const Vec3 top = groundAt(x, y) + Vec3(0, 0, 3.5);
     world.addCapsule(top, top - Vec3(0, 0, rng.uniform(1.5, 3.0)), 0.015);
   }

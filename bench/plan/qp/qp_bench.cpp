@@ -1,13 +1,13 @@
 #include "qp_bench.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
-
-#include <spdlog/spdlog.h>
 
 #include "slopenav/common/rng.hpp"
 #include "slopenav/common/stats.hpp"
@@ -23,13 +23,13 @@ using control::KinematicState;
 using msgs::Corridor;
 using msgs::Halfspace;
 
-constexpr double kTickS = 0.01;        // the MPC runs at 100 Hz
-constexpr int kPlanEveryTicks = 10;    // path and corridor at 10 Hz
-constexpr double kFlightHeight = 1.2;  // m above the ground
+constexpr double kTickS = 0.01;          // the MPC runs at 100 Hz
+constexpr int kPlanEveryTicks = 10;      // path and corridor at 10 Hz
+constexpr double kFlightHeight = 1.2;    // m above the ground
 const Vec3 kCorridorBox(1.5, 1.5, 1.0);  // half sizes of the corridor's local box
-constexpr double kDroneRadius = 0.3;   // the corridor is shrunk by this
+constexpr double kDroneRadius = 0.3;     // the corridor is shrunk by this
 constexpr int kMaxFaces = 20;
-constexpr double kLookAhead = 1.5;     // s, joystick goal = position + direction * speed * look-ahead
+constexpr double kLookAhead = 1.5;  // s, joystick goal = position + direction * speed * look-ahead
 
 /// Obstacle points: tree trunks (vertical cylinders) and foliage (scattered points) in front of a
 /// barrier (a wall).
@@ -71,7 +71,8 @@ Corridor buildCorridor(const std::vector<Vec3>& obstacles, const Vec3& seed, Tim
   }
   std::vector<std::pair<double, Vec3>> near;
   for (const Vec3& o : obstacles) {
-    if (((o - seed).cwiseAbs().array() <= kCorridorBox.array()).all()) near.emplace_back((o - seed).norm(), o);
+    if (((o - seed).cwiseAbs().array() <= kCorridorBox.array()).all())
+      near.emplace_back((o - seed).norm(), o);
   }
   std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [distance, o] : near) {
@@ -156,7 +157,8 @@ Approach recordApproach(const control::ControllerConfig& config, const QpBenchOp
     state = control::advance(state, cmd.jerks.front(), kTickS);
     for (int axis = 0; axis < 3; ++axis) gust[axis] = 0.97 * gust[axis] + 0.12 * gust_rng.normal();
     state.acceleration += gust * kTickS * 10.0;
-    for (const Vec3& o : obstacles) rec.min_obstacle_distance = std::min(rec.min_obstacle_distance, (o - state.position).norm());
+    for (const Vec3& o : obstacles)
+      rec.min_obstacle_distance = std::min(rec.min_obstacle_distance, (o - state.position).norm());
   }
   return rec;
 }
@@ -199,7 +201,8 @@ nlohmann::json benchQp(const control::ControllerConfig& config, const QpBenchOpt
   return out;
 }
 
-nlohmann::json QpRecording::replay(const control::ControllerConfig& config, int replays, int oracle_every) const {
+nlohmann::json QpRecording::replay(const control::ControllerConfig& config, int replays,
+                                   int oracle_every) const {
   if (ticks_.empty()) throw std::runtime_error("bench plan: no QP was recorded");
   const auto n = P_.rows();
   const auto m = constraint_matrices_.front().rows();
@@ -230,7 +233,8 @@ nlohmann::json QpRecording::replay(const control::ControllerConfig& config, int 
         polished_flags.push_back(r.polished ? 1.0 : 0.0);
         solutions[k] = solver.solution();
         statuses[k] = r.status;
-        if (r.status == qp::SolveStatus::Solved) violations.push_back(qpOf(tick).constraintViolation(solver.solution()));
+        if (r.status == qp::SolveStatus::Solved)
+          violations.push_back(qpOf(tick).constraintViolation(solver.solution()));
       }
     }
   }
@@ -274,7 +278,8 @@ nlohmann::json QpRecording::replay(const control::ControllerConfig& config, int 
   nlohmann::json fallbacks = nlohmann::json::object();
   for (int c = 1; c < control::kFallbackCauseCount; ++c) {
     if (causes_[static_cast<std::size_t>(c)] > 0) {
-      fallbacks[control::toString(static_cast<control::FallbackCause>(c))] = causes_[static_cast<std::size_t>(c)];
+      fallbacks[control::toString(static_cast<control::FallbackCause>(c))] =
+          causes_[static_cast<std::size_t>(c)];
     }
   }
   const double qp_median = median(qp_ms);
@@ -291,7 +296,8 @@ nlohmann::json QpRecording::replay(const control::ControllerConfig& config, int 
   out["qp_iterations_max"] = *std::max_element(iterations.begin(), iterations.end());
   out["qp_solved_fraction"] = mean(solved_flags);
   out["qp_polished_fraction"] = mean(polished_flags);
-  out["qp_max_violation"] = violations.empty() ? 0.0 : *std::max_element(violations.begin(), violations.end());
+  out["qp_max_violation"] =
+      violations.empty() ? 0.0 : *std::max_element(violations.begin(), violations.end());
   out["qp_oracle_problems"] = oracle_problems;
   out["qp_oracle_failures"] = oracle_failures;
   out["qp_oracle_max_rel_obj_err"] = max_rel_err;

@@ -9,9 +9,8 @@
 
 #include <array>
 #include <cstdint>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "slopenav/control/mpc_controller.hpp"
 #include "slopenav/qp/dense_qp.hpp"
@@ -56,11 +55,11 @@ class QpRecording {
 
 struct QpBenchOptions {
   std::uint64_t seed = 1;
-  int ticks = 800;              ///< 100 Hz MPC ticks of the approach (8 s)
-  int replays = 3;              ///< each tick's time is the median over this many replays
-  int oracle_every = 10;        ///< Ipopt solves every this many ticks' QP
-  int trees = 60;               ///< trunks scattered in front of the barrier
-  int foliage_points = 3000;    ///< scattered foliage points, with a lane left free
+  int ticks = 800;                  ///< 100 Hz MPC ticks of the approach (8 s)
+  int replays = 3;                  ///< each tick's time is the median over this many replays
+  int oracle_every = 10;            ///< Ipopt solves every this many ticks' QP
+  int trees = 60;                   ///< trunks scattered in front of the barrier
+  int foliage_points = 3000;        ///< scattered foliage points, with a lane left free
   double barrier_distance_m = 9.0;  ///< the barrier (a wall of points) across the flight direction
   double pilot_speed_mps = 2.0;     ///< reference speed v_r
 };

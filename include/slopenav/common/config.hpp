@@ -83,8 +83,7 @@ class ConfigNode {
   void read(std::string_view key, int& value, int min, int max) const;
   void read(std::string_view key, bool& value) const;
   /// A string; when `allowed` is not empty the value must be one of them.
-  void read(std::string_view key, std::string& value,
-            const std::vector<std::string>& allowed = {}) const;
+  void read(std::string_view key, std::string& value, const std::vector<std::string>& allowed = {}) const;
   /// A sequence of three numbers, each in `range`.
   void read(std::string_view key, Vec3& value, const Range& range) const;
   /// A sequence of numbers, each in `range`; `exact_size` 0 means any length.

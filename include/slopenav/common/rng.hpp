@@ -20,9 +20,7 @@ constexpr std::uint64_t hashOf(std::uint64_t a, std::uint64_t b, std::uint64_t c
 }
 
 /// Maps a hash to [0, 1).
-constexpr double unitFromHash(std::uint64_t h) {
-  return static_cast<double>(h >> 11) * 0x1.0p-53;
-}
+constexpr double unitFromHash(std::uint64_t h) { return static_cast<double>(h >> 11) * 0x1.0p-53; }
 
 /// xoshiro256** generator with Gaussian sampling. Copyable; a copy continues the same sequence.
 class Rng {

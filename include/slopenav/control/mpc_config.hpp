@@ -36,8 +36,12 @@ struct MpcLimits {
   /// better than 100 (docs/control.md), so the field value stays.
   Vec3 jerk = Vec3::Constant(100.0);
 
-  double accelerationMax(int axis) const { return axis == 0 ? acceleration_x : axis == 1 ? acceleration_y : acceleration_z_max; }
-  double accelerationMin(int axis) const { return axis == 0 ? -acceleration_x : axis == 1 ? -acceleration_y : acceleration_z_min; }
+  double accelerationMax(int axis) const {
+    return axis == 0 ? acceleration_x : axis == 1 ? acceleration_y : acceleration_z_max;
+  }
+  double accelerationMin(int axis) const {
+    return axis == 0 ? -acceleration_x : axis == 1 ? -acceleration_y : acceleration_z_min;
+  }
 };
 
 struct MpcConfig {

@@ -84,12 +84,12 @@ struct Command {
   msgs::BodyRateThrust output;  ///< what goes to the autopilot
   CommandMode mode = CommandMode::LevelHover;
   FallbackCause cause = FallbackCause::None;
-  qp::SolveResult qp;           ///< the last QP solve behind this command (iterations = 0 if none)
-  int qp_solves = 0;            ///< QP solves this tick (a relaxed retry or a brake adds one)
-  int qp_iterations = 0;        ///< ADMM iterations over those solves
-  bool corridor_relaxed = false;   ///< rows were relaxed to keep the QP feasible (recovery)
+  qp::SolveResult qp;               ///< the last QP solve behind this command (iterations = 0 if none)
+  int qp_solves = 0;                ///< QP solves this tick (a relaxed retry or a brake adds one)
+  int qp_iterations = 0;            ///< ADMM iterations over those solves
+  bool corridor_relaxed = false;    ///< rows were relaxed to keep the QP feasible (recovery)
   double corridor_violation = 0.0;  ///< how far x0 is outside the corridor, m (0 inside)
-  bool solver_rebuilt = false;  ///< the QP grew for a corridor with more faces than the capacity
+  bool solver_rebuilt = false;      ///< the QP grew for a corridor with more faces than the capacity
   ReferenceSampling sampling;
   /// a sent through the flatness map: horizontally the plan's at the present, vertically the
   /// plan's command_lookahead later (the thrust leads; the attitude integrates the rates).
@@ -112,17 +112,20 @@ class MpcController {
   MpcController& operator=(const MpcController&) = delete;
 
   /// Follows `path` inside `corridor` from the state in `odom`. Valid until the next call.
-  const Command& track(const msgs::Odometry& odom, const msgs::ReferencePath& path, const msgs::Corridor& corridor,
-                       TimeNs now);
+  const Command& track(const msgs::Odometry& odom, const msgs::ReferencePath& path,
+                       const msgs::Corridor& corridor, TimeNs now);
   /// Brakes to a hover: inside `corridor` (usually lastValidCorridor(); may be null) if the QP can
   /// be solved there, else with the jerk-limited brake law. `cause` is recorded in the command.
-  const Command& brake(const msgs::Odometry& odom, const msgs::Corridor* corridor, FallbackCause cause, TimeNs now);
+  const Command& brake(const msgs::Odometry& odom, const msgs::Corridor* corridor, FallbackCause cause,
+                       TimeNs now);
   /// There is no state estimate at all (the estimator is still initialising): hover throttle and
   /// zero body rates, the autopilot's rate loop holding the attitude. `cause` is recorded.
   const Command& hoverWithoutEstimate(FallbackCause cause, TimeNs now);
 
   /// The last corridor a tracking solve succeeded in, or null.
-  const msgs::Corridor* lastValidCorridor() const { return has_last_valid_ ? &last_valid_corridor_ : nullptr; }
+  const msgs::Corridor* lastValidCorridor() const {
+    return has_last_valid_ ? &last_valid_corridor_ : nullptr;
+  }
   const ControllerConfig& config() const { return config_; }
   /// The QP as last solved (for tests and benchmarks).
   const MpcProblem& problem() const { return *problem_; }
@@ -135,8 +138,8 @@ class MpcController {
   void warmStartFor(TimeNs state_stamp);
   bool violatesAtStart(const KinematicState& x0) const;
   void computeRelaxation(const KinematicState& x0);
-  const Command& brakeFrom(const msgs::Odometry& odom, const msgs::Corridor* corridor, FallbackCause cause, TimeNs now,
-                           bool try_corridor, bool after_failed_solve);
+  const Command& brakeFrom(const msgs::Odometry& odom, const msgs::Corridor* corridor, FallbackCause cause,
+                           TimeNs now, bool try_corridor, bool after_failed_solve);
   const Command& jerkLimitedBrake(const KinematicState& x0, const msgs::Odometry& odom, FallbackCause cause,
                                   TimeNs now, bool fix_hold);
   void endBrakeEpisode() {
@@ -145,7 +148,8 @@ class MpcController {
   }
   /// Hover throttle, levelling `attitude` when it is usable (null: none known, zero rates).
   const Command& levelHover(const Quat* attitude, FallbackCause cause, TimeNs now);
-  void commandFromSolution(const KinematicState& x0, const msgs::Odometry& odom, double yaw_reference, TimeNs now);
+  void commandFromSolution(const KinematicState& x0, const msgs::Odometry& odom, double yaw_reference,
+                           TimeNs now);
   void sendFlatOutputs(const KinematicState& present, const Vec3& jerk, double vertical_acceleration_ahead,
                        double yaw_reference, const msgs::Odometry& odom, TimeNs now);
   bool isStale(TimeNs stamp, TimeNs now, double timeout) const;

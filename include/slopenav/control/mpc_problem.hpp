@@ -49,7 +49,8 @@ class MpcProblem {
   const std::vector<msgs::Halfspace>& faces() const { return faces_; }
 
   /// Writes q, l and u for the initial state x0, the N reference positions and the relaxation.
-  void setVectors(const KinematicState& x0, const std::vector<Vec3>& references, const RowRelaxation& relaxation);
+  void setVectors(const KinematicState& x0, const std::vector<Vec3>& references,
+                  const RowRelaxation& relaxation);
 
   const qp::Matrix& hessian() const { return P_; }
   const qp::Matrix& constraintMatrix() const { return A_; }

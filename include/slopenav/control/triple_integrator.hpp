@@ -32,9 +32,9 @@ class CondensedModel {
   int horizonSteps() const { return horizon_; }
   double step() const { return step_; }
 
-  const Eigen::MatrixXd& positionFromState() const { return free_p_; }      ///< N x 3
-  const Eigen::MatrixXd& velocityFromState() const { return free_v_; }      ///< N x 3
-  const Eigen::MatrixXd& accelerationFromState() const { return free_a_; }  ///< N x 3
+  const Eigen::MatrixXd& positionFromState() const { return free_p_; }         ///< N x 3
+  const Eigen::MatrixXd& velocityFromState() const { return free_v_; }         ///< N x 3
+  const Eigen::MatrixXd& accelerationFromState() const { return free_a_; }     ///< N x 3
   const Eigen::MatrixXd& positionFromInputs() const { return forced_p_; }      ///< N x N
   const Eigen::MatrixXd& velocityFromInputs() const { return forced_v_; }      ///< N x N
   const Eigen::MatrixXd& accelerationFromInputs() const { return forced_a_; }  ///< N x N

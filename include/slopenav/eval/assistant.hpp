@@ -32,7 +32,8 @@ class Assistant {
 /// point cloud of the flight (the clouds the LIO registers, at `cloud_voxel` resolution).
 class NavAssistant final : public Assistant {
  public:
-  explicit NavAssistant(const nav::NavConfig& config, double cloud_voxel = 0.1) : stack_(config), cloud_(cloud_voxel) {}
+  explicit NavAssistant(const nav::NavConfig& config, double cloud_voxel = 0.1)
+      : stack_(config), cloud_(cloud_voxel) {}
   std::string name() const override { return "slopenav"; }
   void onOutputs(const sim::SensorOutputs& outputs, const sim::Simulator& sim) override;
   std::optional<nav::NavCommand> tick(TimeNs now) override { return stack_.tick(now); }

@@ -26,10 +26,10 @@ enum class BaselineMode { Brake, NormalBypass, NiftyBypass };
 const char* toString(BaselineMode mode);
 
 struct DepthPerception {
-  double range_m = 15.0;                       ///< depth beyond this is not measured
-  double angular_resolution = degToRad(0.1);   ///< one pixel (about 4000 px over a 100 deg lens)
-  double min_visible_thickness_m = 0.03;       ///< thinner structures never match in stereo
-  bool sees_nets = false;                      ///< fine, texture-less nets are not seen
+  double range_m = 15.0;                      ///< depth beyond this is not measured
+  double angular_resolution = degToRad(0.1);  ///< one pixel (about 4000 px over a 100 deg lens)
+  double min_visible_thickness_m = 0.03;      ///< thinner structures never match in stereo
+  bool sees_nets = false;                     ///< fine, texture-less nets are not seen
 
   /// Whether an object of this kind and thickness is seen at this distance.
   bool sees(world::ObjectKind kind, double thickness_m, double distance_m) const;
@@ -38,9 +38,9 @@ struct DepthPerception {
 struct BaselineParams {
   BaselineMode mode = BaselineMode::Brake;
   DepthPerception perception;
-  double rate_hz = 20.0;        ///< perception + decision rate
-  double clearance_m = 1.0;     ///< kept around the body's path (mode dependent)
-  double brake_margin_m = 1.5;  ///< stop this far from a detected obstacle (plus braking distance)
+  double rate_hz = 20.0;              ///< perception + decision rate
+  double clearance_m = 1.0;           ///< kept around the body's path (mode dependent)
+  double brake_margin_m = 1.5;        ///< stop this far from a detected obstacle (plus braking distance)
   double braking_deceleration = 3.0;  ///< m/s^2, for the braking distance
   double lookahead_s = 1.5;           ///< a bypass direction must be clear this far ahead (plus margin)
   /// The clearance is kept around the body's path: a tube of half-width body + clearance_m

@@ -4,23 +4,22 @@
 // deterministic split of the flights into shards so any batch scheduler can spread it out.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace slopenav::eval {
 
 struct CampaignSettings {
   std::filesystem::path config_dir;
   std::vector<std::string> scenarios;
-  int seeds = 10;         ///< randomized variants per scenario
-  int shard_index = 0;    ///< this shard runs flights i with i % shard_count == shard_index
+  int seeds = 10;       ///< randomized variants per scenario
+  int shard_index = 0;  ///< this shard runs flights i with i % shard_count == shard_index
   int shard_count = 1;
-  double duration_s = 0.0;  ///< per flight; 0: the scenario's
-  int jobs = 1;             ///< flights run in parallel threads
+  double duration_s = 0.0;        ///< per flight; 0: the scenario's
+  int jobs = 1;                   ///< flights run in parallel threads
   std::filesystem::path out_dir;  ///< per-flight summaries when not empty
 };
 

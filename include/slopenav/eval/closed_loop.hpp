@@ -16,8 +16,8 @@
 namespace slopenav::eval {
 
 struct RunSettings {
-  TimeNs duration = 0;              ///< 0: the scenario's duration
-  double series_rate_hz = 10.0;     ///< report time series
+  TimeNs duration = 0;           ///< 0: the scenario's duration
+  double series_rate_hz = 10.0;  ///< report time series
   /// How the pilot's sticks are read as a velocity, for the stick-following metric (the same
   /// mapping as our planner's, so the metric measures what the pilot asked for).
   planning::JoystickMappingParams stick_mapping;

@@ -10,10 +10,9 @@
 
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace slopenav::eval {
 
@@ -39,7 +38,8 @@ ExperimentResult runExperiment(const std::string& name, const ExperimentSettings
 
 /// Runs the named experiments (all when empty), writes `markdown_file` (a full page) and
 /// `<out_dir>/experiments.json`.
-std::vector<ExperimentResult> runExperiments(const std::vector<std::string>& names, const ExperimentSettings& settings,
+std::vector<ExperimentResult> runExperiments(const std::vector<std::string>& names,
+                                             const ExperimentSettings& settings,
                                              const std::filesystem::path& markdown_file);
 
 }  // namespace slopenav::eval

@@ -11,9 +11,8 @@
 //   cloud.ply             the registered point cloud of the whole flight (0.1 m voxels)
 
 #include <filesystem>
-#include <optional>
-
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "slopenav/eval/baseline_assistant.hpp"
 #include "slopenav/eval/closed_loop.hpp"
@@ -37,13 +36,13 @@ struct FlightResult {
 /// Flies with our stack configured by `nav_config` (the options' switches and avoidance
 /// distance applied on top). `out` may be empty (no files written).
 FlightResult flyScenario(const sim::Scenario& scenario, const sim::SimulatorConfig& sim_config,
-                         nav::NavConfig nav_config, const FlightOptions& options, const std::filesystem::path& out,
-                         const ProgressCallback& progress = {});
+                         nav::NavConfig nav_config, const FlightOptions& options,
+                         const std::filesystem::path& out, const ProgressCallback& progress = {});
 
 /// Flies the same scenario with a baseline assistant (summary.json, report.html and the truth
 /// trajectory are written; it builds no map).
 FlightResult flyBaseline(const sim::Scenario& scenario, const sim::SimulatorConfig& sim_config,
-                         const BaselineParams& baseline, const FlightOptions& options, const std::filesystem::path& out,
-                         const ProgressCallback& progress = {});
+                         const BaselineParams& baseline, const FlightOptions& options,
+                         const std::filesystem::path& out, const ProgressCallback& progress = {});
 
 }  // namespace slopenav::eval

@@ -13,12 +13,12 @@ namespace slopenav::eval {
 
 /// One sample of the report's time series (10 Hz by default).
 struct SeriesSample {
-  double t = 0.0;                     ///< s
-  Vec3 position = Vec3::Zero();       ///< truth, world
-  Vec3 velocity = Vec3::Zero();       ///< truth, world
-  double d_min = 0.0;                 ///< drone centre to the nearest obstacle, m
-  double clearance = 0.0;             ///< body to the nearest obstacle, m
-  Vec3 stick_velocity = Vec3::Zero(); ///< the pilot's velocity command (v_joy), world, m/s
+  double t = 0.0;                      ///< s
+  Vec3 position = Vec3::Zero();        ///< truth, world
+  Vec3 velocity = Vec3::Zero();        ///< truth, world
+  double d_min = 0.0;                  ///< drone centre to the nearest obstacle, m
+  double clearance = 0.0;              ///< body to the nearest obstacle, m
+  Vec3 stick_velocity = Vec3::Zero();  ///< the pilot's velocity command (v_joy), world, m/s
   double battery_percent = 0.0;
   vehicle::LedState led;
   control::CommandMode mode = control::CommandMode::LevelHover;

@@ -2,7 +2,6 @@
 // Truth-side metrics of a flight, and its summary.json.
 
 #include <limits>
-
 #include <nlohmann/json.hpp>
 
 #include "slopenav/eval/flight_record.hpp"
@@ -23,7 +22,8 @@ Pose alignTrajectories(const std::vector<StampedPose>& truth, const std::vector<
                        std::size_t begin, std::size_t end);
 
 /// ATE and drift of an estimated trajectory against the truth (paired by index).
-TrajectoryError trajectoryError(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& estimate);
+TrajectoryError trajectoryError(const std::vector<StampedPose>& truth,
+                                const std::vector<StampedPose>& estimate);
 
 struct StickFollowing {
   std::size_t samples = 0;  ///< series samples where the stick asked for motion and nothing constrained it

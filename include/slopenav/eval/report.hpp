@@ -6,10 +6,9 @@
 // compute times, and a 3D view of the map and trajectory.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "slopenav/eval/flight_record.hpp"
 #include "slopenav/world/world.hpp"

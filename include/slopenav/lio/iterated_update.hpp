@@ -39,7 +39,7 @@ struct RegistrationConfig {
   double max_plane_distance = 0.1;                 ///< m
   double max_residual_per_sqrt_range = 1.0 / 9.0;  ///< m / sqrt(m); FAST-LIO2's s > 0.9 test
   double measurement_variance = 0.001;             ///< m^2 per residual (FAST-LIO2's LASER_POINT_COV)
-  int max_iterations = 3;  ///< FAST-LIO2's Mid-360 launch value (its code's default is 4)
+  int max_iterations = 3;               ///< FAST-LIO2's Mid-360 launch value (its code's default is 4)
   double convergence_threshold = 1e-3;  ///< on every component of dx (m, rad, ...)
   int min_residuals = 20;               ///< fewer valid residuals: no update
   bool estimate_extrinsic = false;      ///< also estimate the LiDAR-IMU extrinsic

@@ -12,10 +12,10 @@ namespace slopenav::mapping {
 /// Why a whole frame was rejected (the map is left untouched).
 enum class FrameRejection {
   None,
-  EmptyTrajectory,       ///< no sensor pose, so no ray origin
-  InvalidPose,           ///< NaN / inf in a pose, or an orientation that is not a unit quaternion
-  AbsurdTrajectory,      ///< a sensor position beyond +-1e6 m
-  UnsortedTrajectory,    ///< poses not in time order
+  EmptyTrajectory,     ///< no sensor pose, so no ray origin
+  InvalidPose,         ///< NaN / inf in a pose, or an orientation that is not a unit quaternion
+  AbsurdTrajectory,    ///< a sensor position beyond +-1e6 m
+  UnsortedTrajectory,  ///< poses not in time order
 };
 std::string_view toString(FrameRejection rejection);
 

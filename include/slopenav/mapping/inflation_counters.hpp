@@ -48,17 +48,20 @@ class InflationCounters {
   /// withdraws from a cell beyond it, summed over the slab.
   void add(std::uint32_t slot, int occupied, int unknown) {
     n_occ_[kPadding + slot] = static_cast<std::uint16_t>(n_occ_[kPadding + slot] + occupied);
-    if (unknown_inflation_) n_unk_[kPadding + slot] = static_cast<std::uint16_t>(n_unk_[kPadding + slot] + unknown);
+    if (unknown_inflation_)
+      n_unk_[kPadding + slot] = static_cast<std::uint16_t>(n_unk_[kPadding + slot] + unknown);
   }
   /// The counters of a cell entering the window (Unknown), before its known neighbours are added.
   void resetEntering(std::uint32_t slot);
   /// Adds what the known cell `idx` (state `state`) contributes to the cells of the entering
   /// slab at world coordinate `slab_coordinate` along `axis`; only the owner's cells change.
-  void addToEnteringSlab(const RingWindow& window, const Vec3i& idx, Occupancy state, int axis, int slab_coordinate,
-                         const SlotOwner& owner);
+  void addToEnteringSlab(const RingWindow& window, const Vec3i& idx, Occupancy state, int axis,
+                         int slab_coordinate, const SlotOwner& owner);
 
   std::uint16_t occupiedCount(std::uint32_t slot) const { return n_occ_[kPadding + slot]; }
-  std::uint16_t unknownCount(std::uint32_t slot) const { return unknown_inflation_ ? n_unk_[kPadding + slot] : 0; }
+  std::uint16_t unknownCount(std::uint32_t slot) const {
+    return unknown_inflation_ ? n_unk_[kPadding + slot] : 0;
+  }
   Inflation inflationAt(std::uint32_t slot) const {
     if (n_occ_[kPadding + slot] > 0) return Inflation::Occupied;
     if (unknown_inflation_ && n_unk_[kPadding + slot] > 0) return Inflation::Unknown;
@@ -70,10 +73,12 @@ class InflationCounters {
   // the first and last cell.
   static constexpr std::size_t kPadding = 64;
 
-  static void scatter(const RingWindow& window, HugePageVector<std::uint16_t>& counters, const CellOffsets& offsets,
-                      const Vec3i& idx, std::uint32_t slot, int delta, const SlotOwner& owner);
+  static void scatter(const RingWindow& window, HugePageVector<std::uint16_t>& counters,
+                      const CellOffsets& offsets, const Vec3i& idx, std::uint32_t slot, int delta,
+                      const SlotOwner& owner);
   static void addInWindow(const RingWindow& window, HugePageVector<std::uint16_t>& counters,
-                          std::span<const Vec3i> offsets, const Vec3i& idx, int delta, const SlotOwner& owner);
+                          std::span<const Vec3i> offsets, const Vec3i& idx, int delta,
+                          const SlotOwner& owner);
 
   bool unknown_inflation_;
   CellOffsets occupied_offsets_;

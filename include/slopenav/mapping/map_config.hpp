@@ -37,9 +37,9 @@ struct ProbabilityConfig {
 };
 
 struct RayConfig {
-  double range_min = 0.2;          ///< points closer to their origin are skipped (the drone itself)
-  double range_max = 10.0;         ///< farther points clear up to this range and never hit
-  double sanity_distance = 1000.0; ///< farther points are absurd: skipped and counted
+  double range_min = 0.2;           ///< points closer to their origin are skipped (the drone itself)
+  double range_max = 10.0;          ///< farther points clear up to this range and never hit
+  double sanity_distance = 1000.0;  ///< farther points are absurd: skipped and counted
 };
 
 struct InflationConfig {
@@ -72,7 +72,7 @@ struct FrontierConfig {
 
 /// A constraint of the configuration that does not hold.
 struct ConfigViolation {
-  std::string key;   ///< dotted key, as in config/map.yaml
+  std::string key;  ///< dotted key, as in config/map.yaml
   std::string what;
 };
 

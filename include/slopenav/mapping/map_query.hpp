@@ -5,11 +5,10 @@
 // (see common/voxel_traversal.hpp). The maps only hold a robot-centred window; everything
 // outside it is Unknown, hence Unknown Inflation, and never aliases a cell inside.
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "slopenav/common/time.hpp"
 #include "slopenav/common/types.hpp"

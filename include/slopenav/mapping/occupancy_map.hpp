@@ -27,11 +27,11 @@
 #include "slopenav/common/huge_page_allocator.hpp"
 #include "slopenav/common/task_team.hpp"
 #include "slopenav/mapping/frame_stats.hpp"
+#include "slopenav/mapping/inflation_counters.hpp"
 #include "slopenav/mapping/log_odds.hpp"
 #include "slopenav/mapping/map_config.hpp"
 #include "slopenav/mapping/map_query.hpp"
 #include "slopenav/mapping/ring_window.hpp"
-#include "slopenav/mapping/inflation_counters.hpp"
 #include "slopenav/mapping/slab_sums.hpp"
 #include "slopenav/mapping/slot_owner.hpp"
 #include "slopenav/msgs/beam_pattern.hpp"
@@ -95,7 +95,9 @@ class OccupancyMap final : public MapQuery {
 
   // Inspection (tests, diagnostics, the flight report).
   /// Fused log-odds of a cell; 0 (the prior) outside the window.
-  LogOdds logOdds(const Vec3i& idx) const { return window_.contains(idx) ? cells_[window_.slotOf(idx)].log_odds : LogOdds{0}; }
+  LogOdds logOdds(const Vec3i& idx) const {
+    return window_.contains(idx) ? cells_[window_.slotOf(idx)].log_odds : LogOdds{0};
+  }
   /// Counters of a cell in the window; nullopt outside.
   std::optional<CellCounters> countersOf(const Vec3i& idx) const;
   /// Centres of the Occupied cells overlapping `box` (same conventions as collectObstacleCells).
@@ -131,18 +133,18 @@ class OccupancyMap final : public MapQuery {
   };
   // What one member of the team works on and produces in the stages of a frame.
   struct Lane {
-    SlotOwner owner;                  // the cells this member writes
-    std::vector<Ray> rays;            // the rays this member walks
+    SlotOwner owner;        // the cells this member writes
+    std::vector<Ray> rays;  // the rays this member walks
     // Per owner, the slots of the hit cells of this member's points and of the cells its rays
     // cross: written by this member, then read by the owner.
     std::vector<std::vector<std::uint32_t>> hits;
     std::vector<std::vector<std::uint32_t>> crossed;
     std::vector<std::uint32_t> run_slots;  // the cells of the run of a ray being walked
-    std::vector<StateChange> changes;  // of the cells this member updated
+    std::vector<StateChange> changes;      // of the cells this member updated
     std::vector<InfiniteRay> infinite;
-    std::vector<KnownCell> known;      // its known cells near the entering face of a slide
+    std::vector<KnownCell> known;         // its known cells near the entering face of a slide
     std::vector<std::int32_t> withdrawn;  // per kind of SlabSums, a row of what a slide withdraws
-    FrameStats counts;                // the counts of its share (no times)
+    FrameStats counts;                    // the counts of its share (no times)
   };
 
   // Sliding (map_sliding.cpp).
@@ -159,14 +161,13 @@ class OccupancyMap final : public MapQuery {
   // One frame (occupancy_map.cpp).
   void beginFrame();
   void castValidPoints(const msgs::RegisteredFrame& frame);
-  void castInvalidReturns(const msgs::RegisteredFrame& frame, const msgs::BeamPattern& pattern, FrameStats& stats);
+  void castInvalidReturns(const msgs::RegisteredFrame& frame, const msgs::BeamPattern& pattern,
+                          FrameStats& stats);
   bool occupiedAlong(Vec3 a, Vec3 b) const;
   /// The first update of a cell in this frame (the caller checks the stamp), by its owner.
   void update(Cell& cell, std::uint32_t slot, bool hit, Lane& lane);
   /// True when no cell of the slot brick can change under a miss in this frame.
-  bool brickSettled(std::uint32_t brick_slot) const {
-    return settled_cells_[brick_slot] == kCellsPerBrick;
-  }
+  bool brickSettled(std::uint32_t brick_slot) const { return settled_cells_[brick_slot] == kCellsPerBrick; }
   /// One miss for every cell of the lanes' (clipped) rays that this frame has not updated yet.
   void castFreeRays();
   /// Appends the cells `ray` crosses, except in settled bricks, to lane.crossed by owner.
@@ -199,7 +200,8 @@ class OccupancyMap final : public MapQuery {
   // ignored). Rays pass over the bricks whose cells are all settled, since none can change. The
   // settled count starts each frame as the clamped count; the brick walk reads only it (one
   // byte per brick, so that its 128 KiB stay in cache beside the cells' traffic).
-  static constexpr int kCellsPerBrick = RingWindow::kBrickSide * RingWindow::kBrickSide * RingWindow::kBrickSide;
+  static constexpr int kCellsPerBrick =
+      RingWindow::kBrickSide * RingWindow::kBrickSide * RingWindow::kBrickSide;
   std::vector<std::uint8_t> saturated_cells_;
   std::vector<std::uint8_t> settled_cells_;
   // And how many are Occupied: the blind checks pass over the bricks that hold none.

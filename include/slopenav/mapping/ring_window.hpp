@@ -60,7 +60,8 @@ class RingWindow {
     const Vec3i s(static_cast<int>((slot >> shift_x_) & static_cast<std::uint32_t>(mask_.x())),
                   static_cast<int>(slot >> shift_y_),
                   static_cast<int>(slot & static_cast<std::uint32_t>(mask_.z())));
-    return {origin_.x() + ((s.x() - origin_.x()) & mask_.x()), origin_.y() + ((s.y() - origin_.y()) & mask_.y()),
+    return {origin_.x() + ((s.x() - origin_.x()) & mask_.x()),
+            origin_.y() + ((s.y() - origin_.y()) & mask_.y()),
             origin_.z() + ((s.z() - origin_.z()) & mask_.z())};
   }
 
@@ -70,7 +71,8 @@ class RingWindow {
     for (int a = 0; a < 3; ++a) {
       const int rel = idx[a] - origin_[a];
       const int slot = idx[a] & mask_[a];
-      if (rel + lower[a] < 0 || rel + upper[a] >= size_[a] || slot + lower[a] < 0 || slot + upper[a] >= size_[a]) {
+      if (rel + lower[a] < 0 || rel + upper[a] >= size_[a] || slot + lower[a] < 0 ||
+          slot + upper[a] >= size_[a]) {
         return false;
       }
     }

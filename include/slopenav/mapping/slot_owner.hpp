@@ -45,7 +45,8 @@ class SlotOwner {
     if (first < 0 || last > static_cast<int>(y_mask_)) return Share::Some;
     const int first_stripe = first >> stripe_shift_;
     const int last_stripe = last >> stripe_shift_;
-    if (first_stripe == last_stripe) return ownsLayer(static_cast<std::uint32_t>(first)) ? Share::All : Share::None;
+    if (first_stripe == last_stripe)
+      return ownsLayer(static_cast<std::uint32_t>(first)) ? Share::All : Share::None;
     if (last_stripe == first_stripe + 1 && !ownsLayer(static_cast<std::uint32_t>(first)) &&
         !ownsLayer(static_cast<std::uint32_t>(last))) {
       return Share::None;

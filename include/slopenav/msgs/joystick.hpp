@@ -23,8 +23,8 @@ struct JoystickCommand {
   double up = 0.0;       ///< [-1, 1]
   double yaw = 0.0;      ///< [-1, 1]
   FlightMode mode = FlightMode::Assisted;
-  int gain_level = 0;          ///< speed gain switch position: 0, 1 or 2
-  double gimbal_pitch = 0.0;   ///< camera gimbal channel, [-1, 1] (down to up)
+  int gain_level = 0;         ///< speed gain switch position: 0, 1 or 2
+  double gimbal_pitch = 0.0;  ///< camera gimbal channel, [-1, 1] (down to up)
 };
 
 }  // namespace slopenav::msgs

@@ -15,11 +15,11 @@ enum class OdometrySource : std::uint8_t {
 
 struct Odometry {
   TimeNs stamp = 0;
-  Vec3 position = Vec3::Zero();               ///< body origin in the world frame, m
-  Quat orientation = Quat::Identity();        ///< body to world
-  Vec3 velocity = Vec3::Zero();               ///< world frame, m/s
-  Vec3 acceleration = Vec3::Zero();           ///< world frame, gravity removed, m/s^2
-  Vec3 angular_velocity = Vec3::Zero();       ///< body frame, rad/s
+  Vec3 position = Vec3::Zero();          ///< body origin in the world frame, m
+  Quat orientation = Quat::Identity();   ///< body to world
+  Vec3 velocity = Vec3::Zero();          ///< world frame, m/s
+  Vec3 acceleration = Vec3::Zero();      ///< world frame, gravity removed, m/s^2
+  Vec3 angular_velocity = Vec3::Zero();  ///< body frame, rad/s
   /// Smallest eigenvalue of the position block of the last update's information matrix;
   /// small values flag a degenerate view (one wall, only ground). 0 when not computed.
   double degeneracy = 0.0;

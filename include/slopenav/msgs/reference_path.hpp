@@ -17,8 +17,8 @@ struct ReferencePath {
   /// (empty when the drone starts in No Inflation); the rest is P_no_inf.
   std::vector<Vec3> points;
   std::size_t no_inflation_begin = 0;
-  Vec3 goal = Vec3::Zero();  ///< final local goal (end of P_no_inf)
-  double yaw_reference = 0.0;  ///< psi_r of eq. (10), radians
+  Vec3 goal = Vec3::Zero();      ///< final local goal (end of P_no_inf)
+  double yaw_reference = 0.0;    ///< psi_r of eq. (10), radians
   double reference_speed = 0.0;  ///< v_r, m/s: the speed the MPC samples the path at
 };
 

@@ -15,8 +15,8 @@
 namespace slopenav::nav {
 
 struct NavSettings {
-  double path_rate_hz = 10.0;  ///< reference path and corridor (the paper's 10 Hz)
-  double mpc_rate_hz = 100.0;  ///< MPC and command (the paper's 100 Hz)
+  double path_rate_hz = 10.0;       ///< reference path and corridor (the paper's 10 Hz)
+  double mpc_rate_hz = 100.0;       ///< MPC and command (the paper's 100 Hz)
   double joystick_timeout_s = 0.5;  ///< RC silence after which the drone brakes and holds
   double map_timeout_s = 0.2;       ///< map silence (LiDAR dropout) after which it brakes
   /// Consecutive degenerate LIO updates before braking (one odd frame is not a failure).

@@ -53,11 +53,11 @@ struct NavCommand {
 
 /// Compute time of each module, one sample per call, milliseconds.
 struct NavTimings {
-  std::vector<double> lio_imu_ms;    ///< IMU propagation to odometry (the 200 Hz output's latency)
-  std::vector<double> lio_scan_ms;   ///< one LiDAR frame: undistortion, update, map insertion
-  std::vector<double> map_ms;        ///< one registered frame into the occupancy map
-  std::vector<double> frontend_ms;   ///< local goal + reference path + corridor
-  std::vector<double> mpc_ms;        ///< MPC + flatness
+  std::vector<double> lio_imu_ms;   ///< IMU propagation to odometry (the 200 Hz output's latency)
+  std::vector<double> lio_scan_ms;  ///< one LiDAR frame: undistortion, update, map insertion
+  std::vector<double> map_ms;       ///< one registered frame into the occupancy map
+  std::vector<double> frontend_ms;  ///< local goal + reference path + corridor
+  std::vector<double> mpc_ms;       ///< MPC + flatness
 };
 
 struct FallbackStats {
@@ -95,7 +95,9 @@ class NavigationStack {
   const FallbackStats& fallbacks() const { return fallbacks_; }
   const mapping::FrameStats& lastMapStats() const { return map_stats_; }
   /// The last frame registered in the world (kept until taken), for the evaluator's point cloud.
-  std::optional<msgs::RegisteredFrame> takeRegisteredFrame() { return std::exchange(registered_out_, std::nullopt); }
+  std::optional<msgs::RegisteredFrame> takeRegisteredFrame() {
+    return std::exchange(registered_out_, std::nullopt);
+  }
 
  private:
   void insertIntoMap(msgs::RegisteredFrame frame, TimeNs now, double upstream_ms);

@@ -99,7 +99,7 @@ struct CorridorResult {
   /// m, the smallest shrink of a face beyond the cells' extent h*|n|_1: how close the corridor
   /// lets the drone's centre come to an obstacle cell's cube. drone_radius when no face was reduced.
   double min_applied_shrink = 0.0;
-  bool drone_inside = false; ///< the drone's position is inside the shrunk corridor
+  bool drone_inside = false;  ///< the drone's position is inside the shrunk corridor
   /// For SeedTooCloseToObstacle and FaceBudgetExceeded: the offending obstacle point (a cell
   /// centre) and the distance from the seed to that cell's cube.
   Vec3 blocking_point = Vec3::Zero();

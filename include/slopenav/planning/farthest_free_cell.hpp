@@ -15,10 +15,10 @@
 namespace slopenav::planning {
 
 struct FarthestFreeCell {
-  Vec3i cell = Vec3i::Zero();  ///< the farthest visible No Inflation cell
-  Vec3 end = Vec3::Zero();     ///< end of the visible part of the segment
-  bool reached_target = false; ///< the whole segment is No Inflation (then end == target)
-  bool start_inflated = false; ///< the start cell itself is inflated: end == start, nothing visible
+  Vec3i cell = Vec3i::Zero();   ///< the farthest visible No Inflation cell
+  Vec3 end = Vec3::Zero();      ///< end of the visible part of the segment
+  bool reached_target = false;  ///< the whole segment is No Inflation (then end == target)
+  bool start_inflated = false;  ///< the start cell itself is inflated: end == start, nothing visible
   int cells_walked = 0;
 };
 

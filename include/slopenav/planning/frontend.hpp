@@ -15,8 +15,8 @@ namespace slopenav::planning {
 
 struct FrontendOutput {
   LocalGoal local_goal;
-  PathSearchResult path;     ///< status NotRun when the joystick input was invalid
-  CorridorResult corridor;   ///< status NotRun when no usable path was found
+  PathSearchResult path;    ///< status NotRun when the joystick input was invalid
+  CorridorResult corridor;  ///< status NotRun when no usable path was found
 
   /// A path and a corridor the backend can fly; otherwise the caller brakes.
   bool ok() const { return local_goal.valid() && path.usable() && corridor.ok(); }
@@ -27,8 +27,8 @@ class Frontend {
   explicit Frontend(const PlannerConfig& config = {});
 
   /// One tick at `odometry.stamp`. `output` is overwritten; its buffers are reused.
-  void plan(const mapping::MapQuery& map, const msgs::Odometry& odometry, const msgs::JoystickCommand& joystick,
-            FrontendOutput& output);
+  void plan(const mapping::MapQuery& map, const msgs::Odometry& odometry,
+            const msgs::JoystickCommand& joystick, FrontendOutput& output);
 
  private:
   JoystickMapping joystick_;

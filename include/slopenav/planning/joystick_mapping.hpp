@@ -20,7 +20,7 @@
 namespace slopenav::planning {
 
 struct JoystickMappingParams {
-  double deadband = 0.1;         ///< stick fraction read as zero, [0, 0.5)
+  double deadband = 0.1;          ///< stick fraction read as zero, [0, 0.5)
   double stick_tolerance = 0.05;  ///< |stick| up to 1 + this is clamped to 1; beyond is invalid input
   /// Speed at full stick on gain level 0, m/s, per yaw-frame axis (forward, left, up).
   Vec3 full_stick_speed{1.4, 1.4, 0.8};

@@ -24,10 +24,10 @@ namespace slopenav::planning {
 
 enum class EscapeOutcome : std::uint8_t {
   NotRun,
-  Found,              ///< a No Inflation cell was reached
-  BudgetExhausted,    ///< the node budget ran out first
-  RadiusExhausted,    ///< every reachable cell within the radius was expanded, none is No Inflation
-  StartOutsideWindow, ///< the start cell is not in the map window
+  Found,               ///< a No Inflation cell was reached
+  BudgetExhausted,     ///< the node budget ran out first
+  RadiusExhausted,     ///< every reachable cell within the radius was expanded, none is No Inflation
+  StartOutsideWindow,  ///< the start cell is not in the map window
 };
 const char* toString(EscapeOutcome outcome);
 

@@ -30,10 +30,10 @@
 namespace slopenav::planning {
 
 struct PathSearchParams {
-  int connectivity = 26;         ///< BFS graph: 6 or 26 neighbours
+  int connectivity = 26;           ///< BFS graph: 6 or 26 neighbours
   double max_search_radius = 2.5;  ///< beta of Algorithm 1, m
   int node_budget = 70000;         ///< BFS expansions per search (a 2.5 m ball holds ~65,400 cells)
-  double escape_speed = 0.5;     ///< minimum v_r while P_inf is not empty, m/s
+  double escape_speed = 0.5;       ///< minimum v_r while P_inf is not empty, m/s
 
   /// Reads the `path_search` section of planner.yaml.
   static PathSearchParams fromYaml(const ConfigNode& node);

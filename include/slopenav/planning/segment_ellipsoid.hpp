@@ -21,7 +21,7 @@ namespace slopenav::planning {
 
 struct Ellipsoid {
   Vec3 center = Vec3::Zero();
-  Mat3 frame = Mat3::Identity();      ///< columns: unit principal axes (first along the segment)
+  Mat3 frame = Mat3::Identity();         ///< columns: unit principal axes (first along the segment)
   Vec3 semi_axes = Vec3::Constant(1.0);  ///< (a, b, c), m
 
   /// Ellipsoid metric: 1 on the surface, < 1 strictly inside.

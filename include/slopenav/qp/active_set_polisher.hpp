@@ -7,10 +7,9 @@
 // It works on the solver's scaled problem restricted to its constrained rows (the free rows are
 // no part of it), and judges the KKT conditions in unscaled units.
 
+#include <Eigen/Cholesky>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Cholesky>
 
 #include "slopenav/qp/dense_qp.hpp"
 
@@ -18,12 +17,12 @@ namespace slopenav::qp {
 
 /// The solver's scaled problem over its constrained rows: inequality rows first, then equalities.
 struct CompactProblem {
-  const Matrix* P = nullptr;          ///< n x n, scaled
-  const Vector* q = nullptr;          ///< n, scaled
-  const Matrix* A = nullptr;          ///< rows used: the top `rows`
-  const Vector* l = nullptr;          ///< scaled bounds of those rows
+  const Matrix* P = nullptr;  ///< n x n, scaled
+  const Vector* q = nullptr;  ///< n, scaled
+  const Matrix* A = nullptr;  ///< rows used: the top `rows`
+  const Vector* l = nullptr;  ///< scaled bounds of those rows
   const Vector* u = nullptr;
-  const Vector* rho_inv = nullptr;    ///< 1 / rho of those rows
+  const Vector* rho_inv = nullptr;       ///< 1 / rho of those rows
   const Vector* row_unscale = nullptr;   ///< multiplies a row value back to unscaled units (1/E)
   const Vector* dual_unscale = nullptr;  ///< multiplies a dual residual entry back (1/(c D))
   Eigen::Index rows = 0;
@@ -31,7 +30,7 @@ struct CompactProblem {
 };
 
 struct PolishSettings {
-  double tolerance = 1e-6;      ///< KKT tolerance (see AdmmSettings::polish_tolerance)
+  double tolerance = 1e-6;  ///< KKT tolerance (see AdmmSettings::polish_tolerance)
   double regularization = 1e-6;
   int refinement_iterations = 3;
   int active_set_rounds = 10;
@@ -53,9 +52,9 @@ class ActiveSetPolisher {
   bool polish(const CompactProblem& problem);
 
   int attempts() const { return attempts_; }
-  const Vector& x() const { return x_; }    ///< scaled primal point (n)
-  const Vector& y() const { return y_; }    ///< scaled duals of every compact row (0 when inactive)
-  const Vector& Ax() const { return ax_; }  ///< A x of the compact rows (scaled)
+  const Vector& x() const { return x_; }             ///< scaled primal point (n)
+  const Vector& y() const { return y_; }             ///< scaled duals of every compact row (0 when inactive)
+  const Vector& Ax() const { return ax_; }           ///< A x of the compact rows (scaled)
   double primalResidual() const { return primal_; }  ///< unscaled bound violation
   double dualResidual() const { return dual_; }      ///< unscaled stationarity error
 

@@ -19,10 +19,9 @@
 //   exact, KKT-checked solution (docs/qp.md explains why the MPC's QPs need it);
 // - non-finite or inconsistent input is rejected with a status, never turned into NaN output.
 
+#include <Eigen/Cholesky>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Cholesky>
 
 #include "slopenav/qp/active_set_polisher.hpp"
 #include "slopenav/qp/dense_qp.hpp"
@@ -35,8 +34,8 @@ class ConfigNode;
 namespace slopenav::qp {
 
 struct AdmmSettings {
-  double rho = 0.1;                  ///< initial ADMM step size (of the scaled problem)
-  double rho_min = 1e-6;             ///< adaptive rho stays in [rho_min, rho_max]
+  double rho = 0.1;       ///< initial ADMM step size (of the scaled problem)
+  double rho_min = 1e-6;  ///< adaptive rho stays in [rho_min, rho_max]
   double rho_max = 1e6;
   double equality_rho_factor = 1e3;  ///< rho of equality rows = factor * rho
   double sigma = 1e-6;               ///< proximal weight on x, keeps the system positive definite
@@ -49,7 +48,7 @@ struct AdmmSettings {
   double eps_primal_infeasible = 1e-4;
   double eps_dual_infeasible = 1e-4;
   int max_iterations = 4000;
-  int check_interval = 25;            ///< termination and infeasibility are checked every k iterations
+  int check_interval = 25;  ///< termination and infeasibility are checked every k iterations
   bool adaptive_rho = true;
   int adaptive_rho_interval = 25;     ///< iterations between rho updates; a multiple of check_interval
   double adaptive_rho_tolerance = 5;  ///< a new rho is adopted only when it differs by this factor
@@ -95,8 +94,8 @@ const char* toString(SolveStatus status);
 
 struct SolveResult {
   SolveStatus status = SolveStatus::InvalidInput;
-  int iterations = 0;           ///< ADMM iterations of this solve
-  double objective = 0.0;       ///< 1/2 x'Px + q'x at the returned x
+  int iterations = 0;            ///< ADMM iterations of this solve
+  double objective = 0.0;        ///< 1/2 x'Px + q'x at the returned x
   double primal_residual = 0.0;  ///< ||A x - z||_inf, unscaled
   double dual_residual = 0.0;    ///< ||P x + q + A' y||_inf, unscaled
   bool polished = false;         ///< the solution is the accepted polish (exact on its active set)
@@ -192,12 +191,12 @@ class AdmmSolver {
   // row active_[k] of the problem.
   std::vector<Eigen::Index> active_;
   Eigen::Index m_act_ = 0, m_ineq_ = 0;
-  Matrix A_c_;                       // m x n, top m_act_ rows used
+  Matrix A_c_;  // m x n, top m_act_ rows used
   Vector l_c_, u_c_, rho_c_, rho_inv_c_;
-  Vector e_inv_c_;    // 1/E of each compact row: back to unscaled row units
-  Vector d_unscale_;  // 1/(c D): a dual residual entry back to unscaled units
-  Matrix gram_ineq_, gram_eq_;       // lower triangles of A_c' A_c over each kind
-  Matrix kkt_;                       // P_s + sigma I + A_c' diag(rho) A_c (lower triangle)
+  Vector e_inv_c_;              // 1/E of each compact row: back to unscaled row units
+  Vector d_unscale_;            // 1/(c D): a dual residual entry back to unscaled units
+  Matrix gram_ineq_, gram_eq_;  // lower triangles of A_c' A_c over each kind
+  Matrix kkt_;                  // P_s + sigma I + A_c' diag(rho) A_c (lower triangle)
   Eigen::LLT<Matrix> llt_;
 
   // Iterates of the scaled problem (compact rows).

@@ -7,9 +7,8 @@
 // kInfinity in magnitude (or an IEEE infinity) means "no bound"; a row with both bounds infinite is
 // a free row, which constrains nothing.
 
-#include <algorithm>
-
 #include <Eigen/Core>
+#include <algorithm>
 
 namespace slopenav::qp {
 

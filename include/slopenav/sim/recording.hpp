@@ -8,7 +8,8 @@
 //            uint8 reflectivity, uint8 tag, uint8 line, uint8 reserved (0)
 //   An invalid return is a record with x = y = z = 0.
 // imu.csv — one sample per line, the units in the column names:
-//   stamp_ns,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2 (ax_g, ay_g, az_g with imu.yaml's output_in_g).
+//   stamp_ns,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2 (ax_g, ay_g, az_g with imu.yaml's
+//   output_in_g).
 
 #include <cstdint>
 #include <filesystem>

@@ -41,6 +41,7 @@ std::vector<ScenarioListing> listScenarios(const std::filesystem::path& folder);
 
 /// A scenario given by name (looked up in <config_dir>/scenarios) or by path to a YAML file.
 /// Throws ConfigError listing the known names when there is no such scenario.
-std::filesystem::path resolveScenario(const std::string& name_or_path, const std::filesystem::path& config_dir);
+std::filesystem::path resolveScenario(const std::string& name_or_path,
+                                      const std::filesystem::path& config_dir);
 
 }  // namespace slopenav::sim

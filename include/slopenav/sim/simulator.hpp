@@ -12,8 +12,8 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -39,7 +39,7 @@ namespace slopenav::sim {
 
 /// config/sim.yaml: the simulator loop itself.
 struct SimSettings {
-  double contact_check_rate_hz = 200.0;  ///< body clearance and centre distance, Hz
+  double contact_check_rate_hz = 200.0;   ///< body clearance and centre distance, Hz
   double obstacle_search_radius_m = 5.0;  ///< distances beyond this are reported as infinite
   bool stop_on_collision = false;         ///< end the flight at the first contact
 
@@ -48,7 +48,7 @@ struct SimSettings {
 
 /// Everything the simulator reads from the configuration folder.
 struct SimulatorConfig {
-  vehicle::VehicleFiles vehicle;   ///< vehicle.yaml, imu.yaml, wind.yaml
+  vehicle::VehicleFiles vehicle;    ///< vehicle.yaml, imu.yaml, wind.yaml
   world::Mid360SensorConfig lidar;  ///< lidar.yaml
   SimSettings settings;             ///< sim.yaml
 
@@ -74,7 +74,7 @@ struct Contact {
 /// The evaluator's view of the last contact check.
 struct ProximityTruth {
   TimeNs time = 0;
-  double body_clearance = std::numeric_limits<double>::infinity();  ///< <= 0: contact
+  double body_clearance = std::numeric_limits<double>::infinity();   ///< <= 0: contact
   double centre_distance = std::numeric_limits<double>::infinity();  ///< d_min at that instant
   world::ObjectKind nearest_kind = world::ObjectKind::Terrain;
 };

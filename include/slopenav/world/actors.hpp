@@ -29,12 +29,12 @@ struct ActorShape {
 /// A person walking a scripted path at constant speed (after an optional delay), then standing
 /// still at its end. Modelled as two swinging legs, a torso and a head, scaled to `height_m`.
 struct WalkingPersonSpec {
-  std::vector<Vec3> path;         ///< feet positions (world), at least one
-  double speed_mps = 1.0;         ///< walking speed
-  double start_delay_s = 0.0;     ///< stands at path[0] until then
-  double height_m = 1.75;         ///< top of the head above the feet
+  std::vector<Vec3> path;      ///< feet positions (world), at least one
+  double speed_mps = 1.0;      ///< walking speed
+  double start_delay_s = 0.0;  ///< stands at path[0] until then
+  double height_m = 1.75;      ///< top of the head above the feet
   double shoulder_width_m = 0.42;
-  float reflectivity = 0.5f;      ///< clothing
+  float reflectivity = 0.5f;  ///< clothing
 
   /// Reads `path` (list of {p: [x, y, z]}), `speed_mps`, `start_delay_s`, `height_m`,
   /// `shoulder_width_m`, `reflectivity`.
@@ -48,11 +48,11 @@ struct SwayingBranchSpec {
   Vec3 tip = Vec3::UnitX();
   double base_diameter_m = 0.03;
   double tip_diameter_m = 0.01;
-  int segments = 4;                ///< capsules along the branch, 1..kMaxActorCapsules
+  int segments = 4;  ///< capsules along the branch, 1..kMaxActorCapsules
   double amplitude = degToRad(8.0);
   double period_s = 2.5;
   double phase = 0.0;
-  Vec3 axis = Vec3::Zero();        ///< zero: the horizontal perpendicular of the branch
+  Vec3 axis = Vec3::Zero();  ///< zero: the horizontal perpendicular of the branch
   float reflectivity = 0.25f;
 
   /// Reads `base`, `tip`, `base_diameter_m`, `tip_diameter_m`, `segments`, `amplitude_deg`,

@@ -33,7 +33,9 @@ struct Aabb {
     min.array() -= margin;
     max.array() += margin;
   }
-  bool contains(const Vec3& p) const { return (p.array() >= min.array()).all() && (p.array() <= max.array()).all(); }
+  bool contains(const Vec3& p) const {
+    return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
+  }
 };
 
 /// A triangle mesh of one object. Beams echo from it with `return_probability`: 1 for solid

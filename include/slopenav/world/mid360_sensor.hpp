@@ -55,9 +55,9 @@ struct Mid360SensorConfig {
 struct CaptureStats {
   std::size_t firings = 0;
   std::size_t valid = 0;
-  std::size_t no_echo = 0;        ///< nothing hit within the cast range
-  std::size_t too_weak = 0;       ///< hit beyond the range for its reflectivity
-  std::size_t blind = 0;          ///< lost to min range or the near-range blind effect
+  std::size_t no_echo = 0;   ///< nothing hit within the cast range
+  std::size_t too_weak = 0;  ///< hit beyond the range for its reflectivity
+  std::size_t blind = 0;     ///< lost to min range or the near-range blind effect
 };
 
 class Mid360Sensor {

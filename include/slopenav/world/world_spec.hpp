@@ -21,16 +21,16 @@ struct Interval {
 struct TerrainSpec {
   Vec2 min_xy{-20.0, -20.0};
   Vec2 max_xy{20.0, 20.0};
-  double inclination = degToRad(30.0);    ///< slope angle; slopes 20-45 deg, 0 for a flat floor
-  double rise_direction = degToRad(90.0); ///< azimuth of the uphill direction (ENU, from +x)
-  double roughness_m = 0.25;              ///< amplitude of the bumps
+  double inclination = degToRad(30.0);     ///< slope angle; slopes 20-45 deg, 0 for a flat floor
+  double rise_direction = degToRad(90.0);  ///< azimuth of the uphill direction (ENU, from +x)
+  double roughness_m = 0.25;               ///< amplitude of the bumps
   double roughness_wavelength_m = 5.0;
-  double cell_m = 0.5;                    ///< grid spacing of the heightfield
-  double reflectivity = 0.2;              ///< soil and leaf litter
+  double cell_m = 0.5;        ///< grid spacing of the heightfield
+  double reflectivity = 0.2;  ///< soil and leaf litter
 };
 
 struct FoliageSpec {
-  double tip_probability = 0.7;   ///< share of the finest branch tips that carry a leaf cluster
+  double tip_probability = 0.7;  ///< share of the finest branch tips that carry a leaf cluster
   int leaves_per_cluster = 10;
   double cluster_radius_m = 0.45;
   double leaf_size_m = 0.19;
@@ -39,18 +39,18 @@ struct FoliageSpec {
 };
 
 struct TreesSpec {
-  double density_per_100m2 = 0.0;   ///< 0: no trees
-  Vec2 min_xy{0.0, 0.0};            ///< region; min == max means the whole terrain
+  double density_per_100m2 = 0.0;  ///< 0: no trees
+  Vec2 min_xy{0.0, 0.0};           ///< region; min == max means the whole terrain
   Vec2 max_xy{0.0, 0.0};
   Interval height_m{5.0, 10.0};
   Interval trunk_diameter_m{0.12, 0.35};
-  double min_spacing_m = 1.5;       ///< between trunks
-  int branch_levels = 3;            ///< levels below the trunk
+  double min_spacing_m = 1.5;  ///< between trunks
+  int branch_levels = 3;       ///< levels below the trunk
   int first_level_branches = 6;
-  int child_branches = 3;           ///< per parent branch, at each further level
-  double crown_start = 0.35;        ///< lowest branch, as a share of the tree height
+  int child_branches = 3;                ///< per parent branch, at each further level
+  double crown_start = 0.35;             ///< lowest branch, as a share of the tree height
   double min_branch_diameter_m = 0.015;  ///< diameter at the finest tips
-  double reflectivity = 0.3;        ///< bark
+  double reflectivity = 0.3;             ///< bark
   FoliageSpec foliage;
 };
 
@@ -72,7 +72,7 @@ struct BarrierSpec {
   double rope_diameter_m = 0.022;
   int horizontal_ropes = 3;
   bool inclined_ropes = true;
-  double anchor_distance_m = 5.0;   ///< horizontal, upslope, from each post to its anchor
+  double anchor_distance_m = 5.0;  ///< horizontal, upslope, from each post to its anchor
   bool net = true;
   double net_return_probability = 0.6;
   double net_reflectivity = 0.35;
@@ -99,7 +99,7 @@ struct NetPanelSpec {
 
 /// A scaffold of thin tubes: standards on a bay grid, ledgers at each lift, face braces.
 struct ScaffoldSpec {
-  Vec2 position{0.0, 0.0};   ///< a corner, on the ground
+  Vec2 position{0.0, 0.0};  ///< a corner, on the ground
   Vec3 size_m{3.6, 1.2, 4.0};
   double yaw = 0.0;
   double bay_m = 1.8;
@@ -109,7 +109,7 @@ struct ScaffoldSpec {
 };
 
 struct BoxSpec {
-  Vec2 position{0.0, 0.0};   ///< centre of the footprint, on the ground
+  Vec2 position{0.0, 0.0};  ///< centre of the footprint, on the ground
   Vec3 size_m{0.6, 0.4, 0.4};
   double yaw = 0.0;
   double reflectivity = 0.6;
@@ -117,7 +117,7 @@ struct BoxSpec {
 
 struct StonesSpec {
   int count = 0;
-  Vec2 min_xy{0.0, 0.0};     ///< region; min == max means the whole terrain
+  Vec2 min_xy{0.0, 0.0};  ///< region; min == max means the whole terrain
   Vec2 max_xy{0.0, 0.0};
   Interval diameter_m{0.3, 1.2};
   double reflectivity = 0.3;
