@@ -33,17 +33,12 @@ include(cmake/slopenav_module.cmake)
 set(SLOPENAV_CONFIG_DIR "${CMAKE_SOURCE_DIR}/config")
 set(SLOPENAV_WEB_DIR "${CMAKE_SOURCE_DIR}/web")
 
-# Modules in dependency order. (While modules are being written, one that has no CMakeLists yet
-# is skipped.)
+# Modules in dependency order.
 set(SLOPENAV_MODULES common msgs world vehicle sim mapping planning qp control kdtree lio nav eval)
 foreach(module IN LISTS SLOPENAV_MODULES)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/src/${module}/CMakeLists.txt)
-    add_subdirectory(src/${module})
-  endif()
+  add_subdirectory(src/${module})
 endforeach()
-if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)
 add_subdirectory(apps/slopenav)
 
 if(SLOPENAV_BUILD_TESTS)

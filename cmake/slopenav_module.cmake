@@ -7,13 +7,14 @@ function(slopenav_target_defaults target)
   endif()
 endfunction()
 
-# slopenav_module(name SOURCES ... DEPS ...): one static library per module, public headers under
-# include/slopenav/<name>/.
+# slopenav_module(name SOURCES ... DEPS ...): one static library per module. Its public headers live
+# in src/<name>/include/slopenav/<name>/ and are seen only by the targets that link the module, so
+# an include of a module one does not depend on fails to build.
 function(slopenav_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(slopenav_${name} STATIC ${ARG_SOURCES})
   add_library(slopenav::${name} ALIAS slopenav_${name})
-  target_include_directories(slopenav_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(slopenav_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
   target_link_libraries(slopenav_${name} PUBLIC ${ARG_DEPS})
   slopenav_target_defaults(slopenav_${name})
 endfunction()
