@@ -40,4 +40,60 @@ Summary summarize(const std::vector<double>& values) {
   return s;
 }
 
+namespace {
+
+// The logarithm of StreamingSummary's bucket ratio r = (1 + e)^2.
+const double kLogRatio = 2.0 * std::log1p(StreamingSummary::kRelativeError);
+
+}  // namespace
+
+std::size_t StreamingSummary::bucketOf(double value) {
+  if (!(value > kSmallest)) return 0;
+  const double i = std::floor(std::log(value / kSmallest) / kLogRatio);
+  return std::min(static_cast<std::size_t>(i), kBuckets - 1);
+}
+
+double StreamingSummary::centreOf(std::size_t bucket) {
+  return kSmallest * std::exp((static_cast<double>(bucket) + 0.5) * kLogRatio);
+}
+
+void StreamingSummary::add(double value) {
+  if (!std::isfinite(value) || value < 0.0) {
+    ++rejected_;
+    return;
+  }
+  ++buckets_[bucketOf(value)];
+  min_ = count_ == 0 ? value : std::min(min_, value);
+  max_ = std::max(max_, value);
+  ++count_;
+  sum_ += value;
+  last_ = value;
+}
+
+double StreamingSummary::quantile(double q) const {
+  if (count_ == 0) return std::numeric_limits<double>::quiet_NaN();
+  // The order statistic of rank floor(q (n - 1)), as quantile() takes for its lower neighbour.
+  const auto rank =
+      static_cast<std::size_t>(std::floor(std::clamp(q, 0.0, 1.0) * static_cast<double>(count_ - 1)));
+  if (rank == 0) return min_;  // the extremes are kept exactly
+  if (rank + 1 == count_) return max_;
+  std::size_t seen = 0;
+  for (std::size_t i = 0; i < kBuckets; ++i) {
+    seen += buckets_[i];
+    if (seen > rank) return std::clamp(centreOf(i), min_, max_);
+  }
+  return max_;
+}
+
+Summary StreamingSummary::summary() const {
+  Summary s;
+  s.count = count_;
+  if (count_ == 0) return s;
+  s.mean = sum_ / static_cast<double>(count_);
+  s.median = quantile(0.5);
+  s.p99 = quantile(0.99);
+  s.max = max_;
+  return s;
+}
+
 }  // namespace slopenav
