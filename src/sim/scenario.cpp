@@ -35,6 +35,7 @@ Scenario Scenario::load(const std::filesystem::path& file) {
                                    *actor, s.world.actors.size()));
     }
   }
+  for (const ConfigNode& item : root.childList("faults")) s.faults.push_back(Fault::fromYaml(item));
   root.finish();
   return s;
 }

@@ -7,7 +7,13 @@ namespace slopenav::sim {
 namespace {
 
 // Independent random streams of a flight, forked from its seed.
-enum Stream : std::uint64_t { kLidarStream = 1, kImuStream = 2, kWindStream = 3, kPilotStream = 4 };
+enum Stream : std::uint64_t {
+  kLidarStream = 1,
+  kImuStream = 2,
+  kWindStream = 3,
+  kPilotStream = 4,
+  kFaultStream = 5
+};
 
 vehicle::ImuParams imuMountedInLidar(vehicle::ImuParams imu, const world::Mid360SensorConfig& lidar) {
   // The IMU is the Mid-360's built-in part: its pose follows the LiDAR's mounting.
@@ -50,6 +56,7 @@ Simulator::Simulator(const Scenario& scenario, const SimulatorConfig& config, st
       battery_(config.vehicle.vehicle.battery, config.vehicle.vehicle.quadrotor),
       gimbal_(config.vehicle.vehicle.gimbal),
       pilot_(scenario.pilot, Rng(seed).fork(kPilotStream).next(), 0),
+      faults_(scenario.faults, Rng(seed).fork(kFaultStream).next()),
       contact_period_(periodOf(config.settings.contact_check_rate_hz)) {
   command_.throttle = config.vehicle.vehicle.quadrotor.hoverThrottle();
   frame_poses_.reserve(static_cast<std::size_t>(lidar_->framePeriod() / quadrotor_.period()) + 2);
@@ -78,13 +85,16 @@ void Simulator::step() {
                                          actor_positions_};
     if (auto joystick = pilot_.update(t, seen)) {
       last_joystick_ = *joystick;
-      outputs_.joystick = *joystick;
+      if (faults_.applyToJoystick(*joystick, t)) outputs_.joystick = *joystick;
     }
   }
   gimbal_.step(last_joystick_.gimbal_pitch, dt);
 
   // Sensors sample the truth at the start of the step.
-  if (t >= imu_.nextSampleTime()) outputs_.imu = imu_.sample(t, quadrotor_.motion());
+  if (t >= imu_.nextSampleTime()) {
+    msgs::ImuSample sample = imu_.sample(t, quadrotor_.motion());
+    if (faults_.applyToImu(sample, t)) outputs_.imu = sample;
+  }
 
   // Autopilot, then one integration period.
   const vehicle::MotorArray& motors = autopilot_.update(command_, state.body_rate, dt);
@@ -99,7 +109,8 @@ void Simulator::step() {
 
 void Simulator::captureLidarFrame() {
   const TimeNs frame_end = frame_begin_ + lidar_->framePeriod();
-  outputs_.lidar = lidar_->capture(frame_begin_, frame_end, frame_poses_, frame_end, &capture_stats_);
+  msgs::LidarFrame frame = lidar_->capture(frame_begin_, frame_end, frame_poses_, frame_end, &capture_stats_);
+  if (faults_.applyToLidar(frame, now())) outputs_.lidar = std::move(frame);
   frame_begin_ = frame_end;
   // Keep the poses the next frame still needs: the last two bracket its start.
   if (frame_poses_.size() > 2) frame_poses_.erase(frame_poses_.begin(), frame_poses_.end() - 2);

@@ -1,6 +1,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <set>
 #include <string>
@@ -102,4 +104,75 @@ TEST(Scenario, ResolvesNamesAndPathsAndListsKnownNames) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("narrow"), std::string::npos) << e.what();
   }
+}
+
+TEST(Scenario, FaultsAreReadWithTheKeysOfTheirTypeOnly) {
+  const std::string base = fixture::kRopeScenario;
+  const Scenario s = fixture::scenarioFromText("sim_test_faults", base + R"(faults:
+  - {type: lidar_frame_drop, start_s: 1, duration_s: 2, probability: 0.25}
+  - {type: timestamp_jump, sensor: imu, start_s: 3, duration_s: 0.1, jump_s: -0.5}
+  - {type: corrupt_points, start_s: 2, duration_s: 1, kind: origin}
+)");
+  ASSERT_EQ(s.faults.size(), 3u);
+  EXPECT_EQ(s.faults[0].type, FaultType::LidarFrameDrop);
+  EXPECT_DOUBLE_EQ(s.faults[0].probability, 0.25);
+  EXPECT_EQ(s.faults[1].sensor, FaultSensor::Imu);
+  EXPECT_DOUBLE_EQ(s.faults[1].jump_s, -0.5);
+  EXPECT_EQ(s.faults[2].corruption, PointCorruption::Origin);
+  EXPECT_DOUBLE_EQ(s.faults[2].fraction, 1.0);
+  EXPECT_TRUE(s.faults[0].activeAt(fromSeconds(1.0)));
+  EXPECT_FALSE(s.faults[0].activeAt(fromSeconds(3.0)));
+  for (const std::string& bad :
+       {std::string(
+            "faults: [{type: imu_gap, start_s: 1, duration_s: 1, probability: 0.5}]\n"),  // not its key
+        std::string(
+            "faults: [{type: lidar_frame_drop, start_s: 1, duration_s: 1}]\n"),  // probability missing
+        std::string("faults: [{type: imu_spike, start_s: 1, duration_s: 1, probability: 0.1}]\n"),  // no size
+        std::string("faults: [{type: timestamp_jump, sensor: gps, start_s: 1, duration_s: 1, jump_s: 1}]\n"),
+        std::string("faults: [{type: imu_gap, start_s: 1, duration_s: 0}]\n"),
+        std::string("faults: [{type: lightning, start_s: 1, duration_s: 1}]\n")}) {
+    EXPECT_THROW(fixture::scenarioFromText("sim_test_bad_fault", base + bad), ConfigError) << bad;
+  }
+}
+
+TEST(Scenario, TheFaultInjectorDoesWhatEachFaultSays) {
+  std::vector<Fault> faults(4);
+  faults[0].type = FaultType::ImuSaturation;
+  faults[0].accel_mps2 = 12.0;
+  faults[0].gyro_rad_s = std::numeric_limits<double>::infinity();
+  faults[1].type = FaultType::CorruptPoints;
+  faults[1].corruption = PointCorruption::NotANumber;
+  faults[2].type = FaultType::StuckSticks;
+  faults[3].type = FaultType::TimestampJump;
+  faults[3].sensor = FaultSensor::Joystick;
+  faults[3].jump_s = -1.0;
+  for (Fault& f : faults) f.duration_s = 1.0;
+  FaultInjector injector(faults, 3);
+  msgs::ImuSample imu;
+  imu.stamp = fromSeconds(0.5);
+  imu.linear_acceleration = Vec3(20.0, -5.0, 9.8);
+  imu.angular_velocity = Vec3(3.0, 0.0, 0.0);
+  ASSERT_TRUE(injector.applyToImu(imu, imu.stamp));
+  EXPECT_EQ(imu.linear_acceleration, Vec3(12.0, -5.0, 9.8));
+  EXPECT_EQ(imu.angular_velocity, Vec3(3.0, 0.0, 0.0));
+  msgs::LidarFrame frame;
+  frame.points.resize(5, msgs::LidarPoint{1.0f, 2.0f, 3.0f});
+  ASSERT_TRUE(injector.applyToLidar(frame, fromSeconds(0.5)));
+  for (const auto& p : frame.points) EXPECT_TRUE(std::isnan(p.x));
+  msgs::JoystickCommand first;
+  first.stamp = fromSeconds(0.2);
+  first.forward = 0.7;
+  ASSERT_TRUE(injector.applyToJoystick(first, first.stamp));
+  msgs::JoystickCommand later;
+  later.stamp = fromSeconds(0.3);
+  later.forward = -0.4;
+  ASSERT_TRUE(injector.applyToJoystick(later, later.stamp));
+  EXPECT_DOUBLE_EQ(later.forward, 0.7);                         // frozen at the first value
+  EXPECT_EQ(later.stamp, fromSeconds(0.3) - fromSeconds(1.0));  // and jumped back by 1 s
+  for (std::uint64_t hits : injector.hits()) EXPECT_GT(hits, 0u);
+  // Past the faults' window nothing changes.
+  msgs::ImuSample after = imu;
+  after.linear_acceleration = Vec3(20.0, 0.0, 0.0);
+  ASSERT_TRUE(injector.applyToImu(after, fromSeconds(1.5)));
+  EXPECT_EQ(after.linear_acceleration, Vec3(20.0, 0.0, 0.0));
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "slopenav/sim/faults.hpp"
 #include "slopenav/vehicle/pilot_script.hpp"
 #include "slopenav/world/scenario_world.hpp"
 
@@ -26,6 +27,7 @@ struct Scenario {
   world::ScenarioWorldSpec world;  ///< seed, world spec, actors, start, route
   std::vector<Vec3> targets;       ///< inspection targets, world frame
   vehicle::PilotScript pilot;
+  std::vector<Fault> faults;  ///< injected sensor and radio faults (none in the built-in scenarios)
 
   static Scenario load(const std::filesystem::path& file);
 };

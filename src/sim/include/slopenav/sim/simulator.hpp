@@ -23,6 +23,7 @@
 #include "slopenav/msgs/joystick.hpp"
 #include "slopenav/msgs/lidar.hpp"
 #include "slopenav/msgs/odometry.hpp"
+#include "slopenav/sim/faults.hpp"
 #include "slopenav/sim/scenario.hpp"
 #include "slopenav/vehicle/battery.hpp"
 #include "slopenav/vehicle/gimbal.hpp"
@@ -119,6 +120,8 @@ class Simulator {
   const world::Mid360Sensor& lidar() const { return *lidar_; }
   const world::CaptureStats& lastCaptureStats() const { return capture_stats_; }
   const msgs::BodyRateThrust& command() const { return command_; }
+  /// The scenario's faults and what they did so far.
+  const FaultInjector& faults() const { return faults_; }
 
  private:
   void captureLidarFrame();
@@ -136,6 +139,7 @@ class Simulator {
   vehicle::Battery battery_;
   vehicle::Gimbal gimbal_;
   vehicle::PilotEmulator pilot_;
+  FaultInjector faults_;
   msgs::BodyRateThrust command_;
   msgs::JoystickCommand last_joystick_;
 
