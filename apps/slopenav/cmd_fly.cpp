@@ -41,8 +41,8 @@ void runFly(const FlyOptions& o, const GlobalOptions& g) {
   eval::FlightOptions options;
   options.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.world.seed;
   options.duration = fromSeconds(o.duration_s);
-  options.ground_truth_odometry = o.ground_truth_odometry || nav_config.settings.ground_truth_odometry;
-  options.inject_latency = o.inject_latency || nav_config.settings.inject_latency;
+  options.ground_truth_odometry = o.ground_truth_odometry;
+  options.inject_latency = o.inject_latency;
   if (o.avoidance_distance_m > 0.0) options.avoidance_distance = o.avoidance_distance_m;
 
   const double total_s = o.duration_s > 0.0 ? o.duration_s : scenario.duration_s;
@@ -85,8 +85,9 @@ void addFlyCommand(CLI::App& app, const GlobalOptions& options) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--ground-truth-odometry", o->ground_truth_odometry,
                 "fly with the simulator's true odometry instead of the LIO (fault isolation)");
-  cmd->add_flag("--inject-latency", o->inject_latency,
-                "delay each module's output by its measured compute time");
+  cmd->add_flag(
+      "--inject-latency", o->inject_latency,
+      "make the stack's measured compute time part of the flight (LiDAR frames and commands delayed by it)");
   std::vector<std::string> names;
   for (const auto& [name, mode] : assistants()) names.push_back(name);
   cmd->add_option("--assistant", o->assistant,

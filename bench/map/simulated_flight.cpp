@@ -8,7 +8,7 @@
 #include <tuple>
 #include <utility>
 
-#include "slopenav/nav/truth_registration.hpp"
+#include "slopenav/eval/truth_registration.hpp"
 #include "slopenav/sim/scenario.hpp"
 #include "slopenav/sim/simulator.hpp"
 #include "slopenav/sim/unassisted_flight.hpp"
@@ -84,7 +84,7 @@ SimulatedFlight recordSimulatedFlight(const SimulatedFlightConfig& c) {
                out.run.length(), c.speed, duration);
   sim::Simulator sim(scenario, sim_config, seed);
   out.pattern = sim.lidar().pattern();
-  nav::TruthRegistration registration(sim_config.lidar.body_from_lidar);
+  eval::TruthRegistration registration(sim_config.lidar.body_from_lidar);
   sim::flyUnassisted(sim, fromSeconds(duration), kControlRateHz,
                      [&](const sim::Simulator& s, const sim::SensorOutputs& o) {
                        if (o.imu) registration.addTruth(s.truthOdometry());

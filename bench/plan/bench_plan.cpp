@@ -42,8 +42,9 @@ struct BenchPlanOptions {
 /// recorded for the replays, and every 100 Hz tick of the stack is timed whole.
 class PlanProbe final : public eval::Assistant {
  public:
-  PlanProbe(const nav::NavConfig& config, FrontendTimer& frontend, QpRecording& qps)
-      : nav_(config),
+  PlanProbe(const nav::NavConfig& config, std::shared_ptr<const msgs::BeamPattern> pattern,
+            FrontendTimer& frontend, QpRecording& qps)
+      : nav_(config, std::move(pattern)),
         frontend_(frontend),
         qps_(qps),
         frontend_period_(periodOf(config.settings.path_rate_hz)) {}
@@ -62,7 +63,7 @@ class PlanProbe final : public eval::Assistant {
     tick_ms_.push_back(tick_ms);
     const control::Command& solved = *stack.lastCommand();
     if (solved.qp_solves > 0) {
-      qps_.add(stack.controller(), solved, stack.timings().mpc_ms.back(),
+      qps_.add(stack.controller(), solved, stack.timings().mpc.last(),
                stack.lastPlan().corridor.corridor.faces.size());
     }
     if (now >= next_frontend_ && stack.odometry() && joystick_) {
@@ -93,7 +94,7 @@ nlohmann::json benchOnSimulator(const BenchPlanOptions& o, const std::filesystem
   nav_config.setInflationRadii(scenario.avoidance_distance_m, scenario.unknown_inflation_m);
   FrontendTimer frontend(nav_config.planner, o.repetitions);
   QpRecording qps;
-  PlanProbe probe(nav_config, frontend, qps);
+  PlanProbe probe(nav_config, std::make_shared<msgs::Mid360Pattern>(sim_config.lidar.pattern), frontend, qps);
   sim::Simulator sim(scenario, sim_config, o.seed);
   eval::RunSettings settings;
   settings.duration = fromSeconds(o.duration_s);

@@ -7,34 +7,24 @@
 
 namespace slopenav::control {
 
-const char* toString(FallbackCause cause) {
-  switch (cause) {
-    case FallbackCause::None:
+const char* toString(ControlFault fault) {
+  switch (fault) {
+    case ControlFault::None:
       return "none";
-    case FallbackCause::CorridorFailure:
+    case ControlFault::CorridorFailure:
       return "corridor_failure";
-    case FallbackCause::QpInfeasible:
+    case ControlFault::QpInfeasible:
       return "qp_infeasible";
-    case FallbackCause::QpNotSolved:
+    case ControlFault::QpNotSolved:
       return "qp_not_solved";
-    case FallbackCause::StaleOdometry:
+    case ControlFault::StaleOdometry:
       return "stale_odometry";
-    case FallbackCause::StaleMap:
-      return "stale_map";
-    case FallbackCause::StalePlan:
+    case ControlFault::StalePlan:
       return "stale_plan";
-    case FallbackCause::InvalidJoystick:
-      return "invalid_joystick";
-    case FallbackCause::InvalidOdometry:
+    case ControlFault::InvalidOdometry:
       return "invalid_odometry";
-    case FallbackCause::InvalidPath:
+    case ControlFault::InvalidPath:
       return "invalid_path";
-    case FallbackCause::StaleJoystick:
-      return "stale_joystick";
-    case FallbackCause::LioDegenerate:
-      return "lio_degenerate";
-    case FallbackCause::LioNotReady:
-      return "lio_not_ready";
   }
   return "unknown";
 }
@@ -122,7 +112,7 @@ void MpcController::beginCommand(TimeNs now) {
   command_.output = msgs::BodyRateThrust{};
   command_.output.stamp = now;
   command_.mode = CommandMode::LevelHover;
-  command_.cause = FallbackCause::None;
+  command_.fault = ControlFault::None;
   command_.qp = qp::SolveResult{};
   command_.qp_solves = 0;
   command_.qp_iterations = 0;
@@ -138,27 +128,29 @@ void MpcController::beginCommand(TimeNs now) {
 
 const Command& MpcController::track(const msgs::Odometry& odom, const msgs::ReferencePath& path,
                                     const msgs::Corridor& corridor, TimeNs now) {
-  if (!validOdometry(odom)) return levelHover(&odom.orientation, FallbackCause::InvalidOdometry, now);
+  if (!validOdometry(odom)) return levelHover(&odom.orientation, ControlFault::InvalidOdometry, now);
   if (isStale(odom.stamp, now, config_.fallback.odometry_timeout)) {
-    return brake(odom, lastValidCorridor(), FallbackCause::StaleOdometry, now);
+    return brakeFrom(odom, lastValidCorridor(), ControlFault::StaleOdometry, now, true, false);
   }
-  if (!validPath(path)) return brake(odom, lastValidCorridor(), FallbackCause::InvalidPath, now);
-  if (!validCorridor(corridor)) return brake(odom, lastValidCorridor(), FallbackCause::CorridorFailure, now);
+  if (!validPath(path))
+    return brakeFrom(odom, lastValidCorridor(), ControlFault::InvalidPath, now, true, false);
+  if (!validCorridor(corridor))
+    return brakeFrom(odom, lastValidCorridor(), ControlFault::CorridorFailure, now, true, false);
   if (isStale(path.stamp, now, config_.fallback.plan_timeout) ||
       isStale(corridor.stamp, now, config_.fallback.plan_timeout)) {
-    return brake(odom, lastValidCorridor(), FallbackCause::StalePlan, now);
+    return brakeFrom(odom, lastValidCorridor(), ControlFault::StalePlan, now, true, false);
   }
   beginCommand(now);
   const KinematicState x0 = stateOf(odom);
   command_.sampling = sampleReferences(path.points, corridor, x0.position,
                                        path.reference_speed * config_.mpc.step, command_.references);
   if (!solveMpc(x0, corridor.faces, odom.stamp)) {
-    const FallbackCause cause = command_.qp.status == qp::SolveStatus::PrimalInfeasible
-                                    ? FallbackCause::QpInfeasible
-                                    : FallbackCause::QpNotSolved;
+    const ControlFault fault = command_.qp.status == qp::SolveStatus::PrimalInfeasible
+                                   ? ControlFault::QpInfeasible
+                                   : ControlFault::QpNotSolved;
     // Braking in the same corridor would meet the same constraints; only an older one can help.
     const bool other_corridor = has_last_valid_ && !sameFaces(last_valid_corridor_.faces, corridor.faces);
-    return brakeFrom(odom, lastValidCorridor(), cause, now, other_corridor, true);
+    return brakeFrom(odom, lastValidCorridor(), fault, now, other_corridor, true);
   }
   if (&corridor != &last_valid_corridor_) {
     last_valid_corridor_.stamp = corridor.stamp;
@@ -172,18 +164,17 @@ const Command& MpcController::track(const msgs::Odometry& odom, const msgs::Refe
   return command_;
 }
 
-const Command& MpcController::brake(const msgs::Odometry& odom, const msgs::Corridor* corridor,
-                                    FallbackCause cause, TimeNs now) {
-  return brakeFrom(odom, corridor, cause, now, true, false);
+const Command& MpcController::brake(const msgs::Odometry& odom, const msgs::Corridor* corridor, TimeNs now) {
+  return brakeFrom(odom, corridor, ControlFault::None, now, true, false);
 }
 
 const Command& MpcController::brakeFrom(const msgs::Odometry& odom, const msgs::Corridor* corridor,
-                                        FallbackCause cause, TimeNs now, bool try_corridor,
+                                        ControlFault fault, TimeNs now, bool try_corridor,
                                         bool after_failed_solve) {
-  if (!validOdometry(odom)) return levelHover(&odom.orientation, FallbackCause::InvalidOdometry, now);
+  if (!validOdometry(odom)) return levelHover(&odom.orientation, ControlFault::InvalidOdometry, now);
   // After a failed tracking solve of this tick the command already counts that solve.
   if (!after_failed_solve) beginCommand(now);
-  command_.cause = cause;
+  command_.fault = fault;
   const KinematicState x0 = stateOf(odom);
   // The hold point: where the braking stops, re-predicted at every tick while the drone still moves
   // (so the vehicle's own lag is made up for), fixed once it is slower than hold_settle_speed.
@@ -209,7 +200,7 @@ const Command& MpcController::brakeFrom(const msgs::Odometry& odom, const msgs::
       return command_;
     }
   }
-  return jerkLimitedBrake(x0, odom, cause, now, fix_hold);
+  return jerkLimitedBrake(x0, odom, fault, now, fix_hold);
 }
 
 void MpcController::ensureCapacity(std::size_t faces) {
@@ -416,9 +407,9 @@ void MpcController::sendFlatOutputs(const KinematicState& present, const Vec3& j
 }
 
 const Command& MpcController::jerkLimitedBrake(const KinematicState& x0, const msgs::Odometry& odom,
-                                               FallbackCause cause, TimeNs now, bool fix_hold) {
+                                               ControlFault fault, TimeNs now, bool fix_hold) {
   command_.mode = CommandMode::BrakeJerkLimited;
-  command_.cause = cause;
+  command_.fault = fault;
   if (!hold_point_fixed_) hold_point_ = brake_law_.stopPoint(x0);
   has_hold_point_ = true;
   hold_point_fixed_ = hold_point_fixed_ || fix_hold;
@@ -446,15 +437,15 @@ const Command& MpcController::jerkLimitedBrake(const KinematicState& x0, const m
   return command_;
 }
 
-const Command& MpcController::hoverWithoutEstimate(FallbackCause cause, TimeNs now) {
-  return levelHover(nullptr, cause, now);
+const Command& MpcController::hoverWithoutEstimate(TimeNs now) {
+  return levelHover(nullptr, ControlFault::None, now);
 }
 
-const Command& MpcController::levelHover(const Quat* attitude, FallbackCause cause, TimeNs now) {
+const Command& MpcController::levelHover(const Quat* attitude, ControlFault fault, TimeNs now) {
   beginCommand(now);
   endBrakeEpisode();
   command_.mode = CommandMode::LevelHover;
-  command_.cause = cause;
+  command_.fault = fault;
   command_.output.throttle = config_.flatness.hover_throttle;
   // Without a trustworthy state only the attitude can be acted on: turn the body z axis back to
   // vertical (rates in the body frame), or hold still when even the attitude is unusable.

@@ -8,5 +8,5 @@ add_custom_command(
   COMMENT "Embedding the flight report template")
 
 slopenav_module(eval
-  SOURCES assistant.cpp baseline_assistant.cpp closed_loop.cpp metrics.cpp voxel_cloud.cpp report.cpp flight.cpp experiments.cpp campaign.cpp ${report_source}
+  SOURCES truth_registration.cpp assistant.cpp baseline_assistant.cpp closed_loop.cpp metrics.cpp voxel_cloud.cpp report.cpp flight.cpp experiments.cpp campaign.cpp ${report_source}
   DEPS slopenav::sim slopenav::nav nlohmann_json::nlohmann_json)

@@ -159,7 +159,6 @@ std::optional<nav::NavCommand> BaselineAssistant::tick(TimeNs now) {
   sticks.stamp = now;  // the assistant's sticks are fresh (the pilot's age is the pilot's)
   nav::NavCommand out;
   out.command = controller_.update(now, state_, sticks);
-  out.apply_at = now;
   out.mode = control::CommandMode::Tracking;
   return out;
 }

@@ -36,7 +36,7 @@ FlightRecord flyClosedLoop(sim::Simulator& sim, Assistant& assistant, const RunS
   const double start_charge = sim.battery().stateOfCharge();
   const planning::JoystickMapping sticks(settings.stick_mapping);
 
-  std::deque<nav::NavCommand> in_flight;  // commands on their way to the autopilot
+  std::deque<std::pair<TimeNs, nav::NavCommand>> in_flight;  // commands on their way to the autopilot
   vehicle::ManualFlightController manual(sim.config().vehicle.vehicle.manual_flight);
   const TimeNs manual_period = periodOf(settings.manual_control_rate_hz);
   TimeNs next_manual = sim.now();
@@ -65,11 +65,12 @@ FlightRecord flyClosedLoop(sim::Simulator& sim, Assistant& assistant, const RunS
     }
 
     const TimeNs now = sim.now();
-    if (auto command = assistant.tick(now)) in_flight.push_back(*command);
+    if (auto command = assistant.tick(now))
+      in_flight.emplace_back(now + assistant.commandLatency(), *command);
     const bool pilot_manual = joystick.mode == msgs::FlightMode::Manual;
-    while (!in_flight.empty() && in_flight.front().apply_at <= now) {
+    while (!in_flight.empty() && in_flight.front().first <= now) {
       if (!pilot_manual) {
-        last_command = in_flight.front();
+        last_command = in_flight.front().second;
         sim.setCommand(last_command.command);
       }
       in_flight.pop_front();

@@ -41,11 +41,12 @@ FlightResult flyScenario(const sim::Scenario& scenario, const sim::SimulatorConf
                          const std::filesystem::path& out, const ProgressCallback& progress) {
   const double d0 = options.avoidance_distance.value_or(scenario.avoidance_distance_m);
   nav_config.setInflationRadii(d0, scenario.unknown_inflation_m);
-  nav_config.settings.ground_truth_odometry = options.ground_truth_odometry;
-  nav_config.settings.inject_latency = options.inject_latency;
 
   sim::Simulator sim(scenario, sim_config, options.seed);
-  NavAssistant ours(nav_config);
+  NavAssistantOptions switches;
+  switches.ground_truth_odometry = options.ground_truth_odometry;
+  switches.inject_latency = options.inject_latency;
+  NavAssistant ours(nav_config, std::make_shared<msgs::Mid360Pattern>(sim_config.lidar.pattern), switches);
   SummaryContext context;
   context.odometry_source = options.ground_truth_odometry ? "ground_truth" : "lio";
   context.avoidance_distance_m = d0;

@@ -60,7 +60,7 @@ StickFollowing stickFollowing(const std::vector<SeriesSample>& series, double fr
   std::vector<double> ratios, errors;
   for (const auto& s : series) {
     const double asked = s.stick_velocity.norm();
-    if (asked < 0.2 || s.cause != control::FallbackCause::None || !(s.d_min > free_distance)) continue;
+    if (asked < 0.2 || s.cause != nav::FallbackCause::None || !(s.d_min > free_distance)) continue;
     ratios.push_back(s.velocity.dot(s.stick_velocity / asked) / asked);
     errors.push_back((s.velocity - s.stick_velocity).norm());
   }
@@ -84,8 +84,8 @@ double timeHoveringAgainstStick(const std::vector<SeriesSample>& series, double 
 
 namespace {
 
-nlohmann::json timingJson(const std::vector<double>& samples) {
-  const Summary s = summarize(samples);
+nlohmann::json timingJson(const StreamingSummary& samples) {
+  const Summary s = samples.summary();
   return {{"count", s.count}, {"median", s.median}, {"p99", s.p99}, {"mean", s.mean}, {"max", s.max}};
 }
 
@@ -141,18 +141,18 @@ nlohmann::json summaryOf(const FlightRecord& record, const SummaryContext& conte
   if (context.stack) {
     const auto& f = context.stack->fallbacks();
     const double tick_s = 1.0 / context.stack->config().settings.mpc_rate_hz;
-    for (int c = 1; c < control::kFallbackCauseCount; ++c) {
-      const char* name = control::toString(static_cast<control::FallbackCause>(c));
+    for (std::size_t c = 1; c < nav::kFallbackCauseCount; ++c) {
+      const char* name = nav::toString(static_cast<nav::FallbackCause>(c));
       fallbacks[name] = f.episodes[c];
       fallback_time[name] = static_cast<double>(f.ticks[c]) * tick_s;
     }
     j["planning_failures"] = f.planning_failures;
     const auto& t = context.stack->timings();
-    j["compute_ms"] = {{"lio_imu", timingJson(t.lio_imu_ms)},
-                       {"lio_scan", timingJson(t.lio_scan_ms)},
-                       {"map", timingJson(t.map_ms)},
-                       {"frontend", timingJson(t.frontend_ms)},
-                       {"mpc", timingJson(t.mpc_ms)}};
+    j["compute_ms"] = {{"lio_imu", timingJson(t.lio_imu)},
+                       {"lio_scan", timingJson(t.lio_scan)},
+                       {"map", timingJson(t.map)},
+                       {"frontend", timingJson(t.frontend)},
+                       {"mpc", timingJson(t.mpc)}};
   }
   j["fallbacks"] = fallbacks;
   j["fallback_time_s"] = fallback_time;

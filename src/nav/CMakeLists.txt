@@ -1,3 +1,3 @@
 slopenav_module(nav
-  SOURCES nav_config.cpp truth_registration.cpp navigation_stack.cpp
+  SOURCES nav_config.cpp fallback_cause.cpp navigation_stack.cpp
   DEPS slopenav::lio slopenav::mapping slopenav::planning slopenav::control)

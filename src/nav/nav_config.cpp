@@ -4,6 +4,10 @@
 
 namespace slopenav::nav {
 
+const char* toString(Localization localization) {
+  return localization == Localization::Lio ? "lio" : "external";
+}
+
 NavSettings NavSettings::fromYaml(const ConfigNode& node) {
   NavSettings s;
   node.read("path_rate_hz", s.path_rate_hz, Range::closed(1.0, 100.0));
@@ -11,8 +15,9 @@ NavSettings NavSettings::fromYaml(const ConfigNode& node) {
   node.read("joystick_timeout_s", s.joystick_timeout_s, Range::closed(0.05, 10.0));
   node.read("map_timeout_s", s.map_timeout_s, Range::closed(0.05, 10.0));
   node.read("degenerate_updates_to_brake", s.degenerate_updates_to_brake, 1, 1000);
-  node.read("ground_truth_odometry", s.ground_truth_odometry);
-  node.read("inject_latency", s.inject_latency);
+  std::string localization = toString(s.localization);
+  node.read("localization", localization, {"lio", "external"});
+  s.localization = localization == "lio" ? Localization::Lio : Localization::External;
   return s;
 }
 
@@ -23,7 +28,6 @@ NavConfig NavConfig::load(const std::filesystem::path& dir) {
   c.map = loadConfigFile<mapping::MapConfig>(dir / "map.yaml");
   c.planner = loadConfigFile<planning::PlannerConfig>(dir / "planner.yaml");
   c.controller = loadConfigFile<control::ControllerConfig>(dir / "control.yaml");
-  c.pattern = msgs::Mid360PatternConfig::fromYaml(ConfigNode::loadFile(dir / "lidar.yaml").child("pattern"));
   return c;
 }
 

@@ -35,7 +35,7 @@ struct FlightSample {
   Vec3 commanded_rate = Vec3::Zero();  ///< rad/s
   double throttle = 0.0;
   CommandMode mode = CommandMode::Tracking;
-  FallbackCause cause = FallbackCause::None;
+  ControlFault fault = ControlFault::None;
   double tilt = 0.0;  ///< rad, angle of body z from vertical
   Vec3 hold_point = Vec3::Zero();
 };
@@ -97,7 +97,7 @@ class ClosedLoopFlight {
     sample.commanded_rate = cmd.output.body_rate;
     sample.throttle = cmd.output.throttle;
     sample.mode = cmd.mode;
-    sample.cause = cmd.cause;
+    sample.fault = cmd.fault;
     sample.hold_point = cmd.hold_point;
     sample.tilt = std::acos(std::clamp((s.orientation * Vec3::UnitZ()).z(), -1.0, 1.0));
     samples_.push_back(sample);

@@ -25,7 +25,7 @@ using testing::straightPath;
 const Vec3 kStart(0, 0, 2);
 
 const Command& brakeWithoutCorridor(MpcController& mpc, const msgs::Odometry& odom, TimeNs now) {
-  return mpc.brake(odom, nullptr, FallbackCause::StaleMap, now);
+  return mpc.brake(odom, nullptr, now);
 }
 
 /// RMS over samples [from, end) of a per-sample value.
@@ -162,7 +162,7 @@ TEST(ClosedLoop, BrakesInTheCorridorBeforeItsFace) {
   for (std::uint64_t seed : {7u, 8u, 9u}) {
     ClosedLoopFlight flight(config, ClosedLoopFlight::startAt(kStart, Vec3(2, 0, 0)), EstimateNoise{}, seed);
     flight.fly(4.0, [&](MpcController& mpc, const msgs::Odometry& odom, TimeNs now) -> const Command& {
-      return mpc.brake(odom, &corridor, FallbackCause::StaleMap, now);
+      return mpc.brake(odom, &corridor, now);
     });
     const auto& s = flight.samples();
     double furthest = 0.0;

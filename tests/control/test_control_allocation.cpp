@@ -30,8 +30,8 @@ TEST(MpcControllerAllocation, TicksAllocateNothing) {
     vehicle.step(cmd, 0.01);
   }
   const TimeNs now = fromSeconds(2.0);
-  mpc.brake(testing::odometryOf(vehicle.state, now), mpc.lastValidCorridor(), FallbackCause::StaleMap, now);
-  mpc.brake(testing::odometryOf(vehicle.state, now), nullptr, FallbackCause::CorridorFailure, now);
+  mpc.brake(testing::odometryOf(vehicle.state, now), mpc.lastValidCorridor(), now);
+  mpc.brake(testing::odometryOf(vehicle.state, now), nullptr, now);
   mpc.track(testing::odometryOf(vehicle.state, now - fromSeconds(1.0)), path, corridor, now);
   EXPECT_EQ(slopenav::testing::allocationCount(), before);
 }

@@ -82,7 +82,7 @@ TEST(BrakingProfile, BringsAnOutOfLimitAccelerationBackAndStops) {
 using Call = std::function<const Command&(MpcController&, const KinematicState&, TimeNs)>;
 
 struct Outcome {
-  FallbackCause cause = FallbackCause::None;
+  ControlFault fault = ControlFault::None;
   CommandMode mode = CommandMode::Tracking;
   double final_speed = 0.0;
   double peak_speed = 0.0;
@@ -110,7 +110,7 @@ Outcome flyFallback(const ControllerConfig& config, const Call& call) {
     const TimeNs now = fromSeconds(tick * kTick);
     const Command& cmd = call(mpc, vehicle.state, now);
     if (tick == 200) {
-      out.cause = cmd.cause;
+      out.fault = cmd.fault;
       out.mode = cmd.mode;
     }
     out.bounded = out.bounded && testing::commandIsBounded(cmd, config.flatness);
@@ -121,8 +121,8 @@ Outcome flyFallback(const ControllerConfig& config, const Call& call) {
   return out;
 }
 
-void expectBrakes(const Outcome& o, FallbackCause cause, CommandMode mode) {
-  EXPECT_EQ(o.cause, cause) << toString(o.cause);
+void expectBrakes(const Outcome& o, ControlFault fault, CommandMode mode) {
+  EXPECT_EQ(o.fault, fault) << toString(o.fault);
   EXPECT_EQ(o.mode, mode) << toString(o.mode);
   EXPECT_TRUE(o.bounded);
   EXPECT_LT(o.peak_speed, 3.3);    // it never speeds up
@@ -146,7 +146,7 @@ TEST(Fallbacks, StaleOdometryBrakesInTheLastValidCorridor) {
         // The estimate is fresh enough to brake from, but 0.1 s old: beyond the 0.05 s timeout.
         return mpc.track(odometryOf(s, now - fromSeconds(0.1)), pathAt(now), corridorAt(now), now);
       });
-  expectBrakes(o, FallbackCause::StaleOdometry, CommandMode::BrakeInCorridor);
+  expectBrakes(o, ControlFault::StaleOdometry, CommandMode::BrakeInCorridor);
 }
 
 TEST(Fallbacks, StalePathOrCorridorBrakes) {
@@ -155,12 +155,12 @@ TEST(Fallbacks, StalePathOrCorridorBrakes) {
       flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
         return mpc.track(odometryOf(s, now), pathAt(now - fromSeconds(0.5)), corridorAt(now), now);
       });
-  expectBrakes(path, FallbackCause::StalePlan, CommandMode::BrakeInCorridor);
+  expectBrakes(path, ControlFault::StalePlan, CommandMode::BrakeInCorridor);
   const Outcome corridor =
       flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
         return mpc.track(odometryOf(s, now), pathAt(now), corridorAt(now - fromSeconds(0.5)), now);
       });
-  expectBrakes(corridor, FallbackCause::StalePlan, CommandMode::BrakeInCorridor);
+  expectBrakes(corridor, ControlFault::StalePlan, CommandMode::BrakeInCorridor);
 }
 
 TEST(Fallbacks, CorridorFailureBrakesInTheLastValidCorridor) {
@@ -171,14 +171,14 @@ TEST(Fallbacks, CorridorFailureBrakesInTheLastValidCorridor) {
         none.stamp = now;
         return mpc.track(odometryOf(s, now), pathAt(now), none, now);
       });
-  expectBrakes(empty, FallbackCause::CorridorFailure, CommandMode::BrakeInCorridor);
+  expectBrakes(empty, ControlFault::CorridorFailure, CommandMode::BrakeInCorridor);
   const Outcome nan_face =
       flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
         auto c = corridorAt(now);
         c.faces[2].offset = kNaN;
         return mpc.track(odometryOf(s, now), pathAt(now), c, now);
       });
-  expectBrakes(nan_face, FallbackCause::CorridorFailure, CommandMode::BrakeInCorridor);
+  expectBrakes(nan_face, ControlFault::CorridorFailure, CommandMode::BrakeInCorridor);
 }
 
 TEST(Fallbacks, InvalidPathBrakes) {
@@ -189,36 +189,32 @@ TEST(Fallbacks, InvalidPathBrakes) {
         p.points[1].y() = kNaN;
         return mpc.track(odometryOf(s, now), p, corridorAt(now), now);
       });
-  expectBrakes(o, FallbackCause::InvalidPath, CommandMode::BrakeInCorridor);
+  expectBrakes(o, ControlFault::InvalidPath, CommandMode::BrakeInCorridor);
   const Outcome negative =
       flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
         auto p = pathAt(now);
         p.reference_speed = -1.0;
         return mpc.track(odometryOf(s, now), p, corridorAt(now), now);
       });
-  expectBrakes(negative, FallbackCause::InvalidPath, CommandMode::BrakeInCorridor);
+  expectBrakes(negative, ControlFault::InvalidPath, CommandMode::BrakeInCorridor);
 }
 
-TEST(Fallbacks, CallerDetectedCausesBrakeInTheGivenCorridor) {
+TEST(Fallbacks, ABrakeTheCallerAsksForStopsInTheGivenCorridorWithNoFaultOfItsOwn) {
   const ControllerConfig config;
-  for (FallbackCause cause :
-       {FallbackCause::StaleMap, FallbackCause::InvalidJoystick, FallbackCause::CorridorFailure,
-        FallbackCause::StaleJoystick, FallbackCause::LioDegenerate, FallbackCause::LioNotReady}) {
-    const Outcome o = flyFallback(
-        config, [cause](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
-          return mpc.brake(odometryOf(s, now), mpc.lastValidCorridor(), cause, now);
-        });
-    expectBrakes(o, cause, CommandMode::BrakeInCorridor);
-  }
+  const Outcome o =
+      flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
+        return mpc.brake(odometryOf(s, now), mpc.lastValidCorridor(), now);
+      });
+  expectBrakes(o, ControlFault::None, CommandMode::BrakeInCorridor);
 }
 
 TEST(Fallbacks, WithoutACorridorTheJerkLimitedBrakeStops) {
   const ControllerConfig config;
   const Outcome o =
       flyFallback(config, [](MpcController& mpc, const KinematicState& s, TimeNs now) -> const Command& {
-        return mpc.brake(odometryOf(s, now), nullptr, FallbackCause::CorridorFailure, now);
+        return mpc.brake(odometryOf(s, now), nullptr, now);
       });
-  expectBrakes(o, FallbackCause::CorridorFailure, CommandMode::BrakeJerkLimited);
+  expectBrakes(o, ControlFault::None, CommandMode::BrakeJerkLimited);
 }
 
 TEST(Fallbacks, AFrozenEstimateLevelsOffInsteadOfTurningOn) {
@@ -231,10 +227,10 @@ TEST(Fallbacks, AFrozenEstimateLevelsOffInsteadOfTurningOn) {
   s.position = Vec3(0, 0, 1);
   s.velocity = Vec3(2, 0, 0);
   const msgs::Odometry frozen = odometryOf(s, 0);
-  const Command& first = mpc.brake(frozen, nullptr, FallbackCause::StaleOdometry, 0);
+  const Command& first = mpc.brake(frozen, nullptr, 0);
   EXPECT_LT(first.output.body_rate.y(), -1.0);  // pitching back hard
   for (double t = 0.01; t < 1.5; t += kTick) {
-    const Command& cmd = mpc.brake(frozen, nullptr, FallbackCause::StaleOdometry, fromSeconds(t));
+    const Command& cmd = mpc.brake(frozen, nullptr, fromSeconds(t));
     EXPECT_TRUE(testing::commandIsBounded(cmd, config.flatness));
     if (t > 1.2) {
       EXPECT_LT(cmd.output.body_rate.norm(), 0.05) << t;
@@ -258,25 +254,22 @@ TEST(Fallbacks, ABrakeEpisodeKeepsOneHoldPoint) {
     return odometryOf(s, now);
   };
   const Vec3 here(1, 2, 1);
-  const Vec3 hold = mpc.brake(noisy(here, 0), nullptr, FallbackCause::StaleMap, 0).hold_point;
+  const Vec3 hold = mpc.brake(noisy(here, 0), nullptr, 0).hold_point;
   EXPECT_LT((hold - here).norm(), 0.05);
   for (int tick = 1; tick < 100; ++tick) {
     const TimeNs now = fromSeconds(tick * kTick);
-    EXPECT_EQ(mpc.brake(noisy(here, now), nullptr, FallbackCause::StaleMap, now).hold_point, hold);
+    EXPECT_EQ(mpc.brake(noisy(here, now), nullptr, now).hold_point, hold);
   }
   // A pause beyond plan_timeout: a new episode, holding the new place.
   const Vec3 there(3, 2, 1);
   const TimeNs later = fromSeconds(1.0 + 2 * config.fallback.plan_timeout);
-  EXPECT_LT(
-      (mpc.brake(noisy(there, later), nullptr, FallbackCause::StaleMap, later).hold_point - there).norm(),
-      0.05);
+  EXPECT_LT((mpc.brake(noisy(there, later), nullptr, later).hold_point - there).norm(), 0.05);
   // Tracking in between: a new episode as well.
   const TimeNs t1 = later + fromSeconds(kTick);
   const msgs::Odometry at_rest = odometryOf(KinematicState{here, Vec3::Zero(), Vec3::Zero()}, t1);
   ASSERT_EQ(mpc.track(at_rest, pathAt(t1), corridorAt(t1), t1).mode, CommandMode::Tracking);
   const TimeNs t2 = t1 + fromSeconds(kTick);
-  EXPECT_LT((mpc.brake(noisy(here, t2), nullptr, FallbackCause::StaleMap, t2).hold_point - here).norm(),
-            0.05);
+  EXPECT_LT((mpc.brake(noisy(here, t2), nullptr, t2).hold_point - here).norm(), 0.05);
 }
 
 TEST(Fallbacks, InfeasibleQpBrakes) {
@@ -290,7 +283,7 @@ TEST(Fallbacks, InfeasibleQpBrakes) {
         c.faces.push_back({Vec3(-1, 0, 0), -1.0});
         return mpc.track(odometryOf(s, now), pathAt(now), c, now);
       });
-  expectBrakes(o, FallbackCause::QpInfeasible, CommandMode::BrakeInCorridor);
+  expectBrakes(o, ControlFault::QpInfeasible, CommandMode::BrakeInCorridor);
 }
 
 TEST(Fallbacks, UnsolvedQpBrakes) {
@@ -306,7 +299,7 @@ TEST(Fallbacks, UnsolvedQpBrakes) {
   KinematicState s;
   s.velocity = Vec3(2, 0, 0);
   const Command& cmd = mpc.track(odometryOf(s, 0), pathAt(0), corridorAt(0), 0);
-  EXPECT_EQ(cmd.cause, FallbackCause::QpNotSolved);
+  EXPECT_EQ(cmd.fault, ControlFault::QpNotSolved);
   EXPECT_EQ(cmd.mode, CommandMode::BrakeJerkLimited);
   EXPECT_TRUE(testing::commandIsBounded(cmd, config.flatness));
   // Braking: the rates pitch back, and the predicted acceleration is negative after one step.
@@ -323,7 +316,7 @@ TEST(Fallbacks, InvalidOdometryLevelsTheAttitude) {
   msgs::Odometry odom = odometryOf(s, 0);
   odom.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitX()));  // rolled 0.3 rad left
   const Command& cmd = mpc.track(odom, pathAt(0), corridorAt(0), 0);
-  EXPECT_EQ(cmd.cause, FallbackCause::InvalidOdometry);
+  EXPECT_EQ(cmd.fault, ControlFault::InvalidOdometry);
   EXPECT_EQ(cmd.mode, CommandMode::LevelHover);
   EXPECT_DOUBLE_EQ(cmd.output.throttle, config.flatness.hover_throttle);
   EXPECT_LT(cmd.output.body_rate.x(), 0.0);  // rolls back right
@@ -334,27 +327,20 @@ TEST(Fallbacks, InvalidOdometryLevelsTheAttitude) {
   EXPECT_TRUE(testing::commandIsBounded(blind, config.flatness));
 }
 
-TEST(Fallbacks, WithoutAnEstimateItHoversAndKeepsTheCause) {
+TEST(Fallbacks, WithoutAnEstimateItHovers) {
   const ControllerConfig config;
   MpcController mpc(config);
-  const Command& cmd = mpc.hoverWithoutEstimate(FallbackCause::LioNotReady, 0);
-  EXPECT_EQ(cmd.cause, FallbackCause::LioNotReady);
+  const Command& cmd = mpc.hoverWithoutEstimate(0);
+  EXPECT_EQ(cmd.fault, ControlFault::None);
   EXPECT_EQ(cmd.mode, CommandMode::LevelHover);
   EXPECT_EQ(cmd.output.body_rate, Vec3::Zero());
   EXPECT_DOUBLE_EQ(cmd.output.throttle, config.flatness.hover_throttle);
-  // A braking request with an unusable estimate is an invalid-odometry hover, whatever its cause.
+  // A braking request with an unusable estimate is an invalid-odometry hover.
   msgs::Odometry broken;
   broken.position = Vec3::Constant(kNaN);
-  const Command& other = mpc.brake(broken, nullptr, FallbackCause::StaleMap, 0);
-  EXPECT_EQ(other.cause, FallbackCause::InvalidOdometry);
+  const Command& other = mpc.brake(broken, nullptr, 0);
+  EXPECT_EQ(other.fault, ControlFault::InvalidOdometry);
   EXPECT_EQ(other.mode, CommandMode::LevelHover);
-}
-
-TEST(Fallbacks, CauseNamesAreDistinct) {
-  std::set<std::string> names;
-  for (int c = 0; c < kFallbackCauseCount; ++c) names.insert(toString(static_cast<FallbackCause>(c)));
-  EXPECT_EQ(names.size(), static_cast<std::size_t>(kFallbackCauseCount));
-  EXPECT_EQ(names.count("unknown"), 0u);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 slopenav_test(test_eval
-  SOURCES test_metrics.cpp test_flight.cpp test_campaign.cpp test_baseline_assistant.cpp test_closed_loop.cpp
+  SOURCES test_truth_registration.cpp test_metrics.cpp test_flight.cpp test_campaign.cpp test_baseline_assistant.cpp test_closed_loop.cpp
   DEPS slopenav::eval)
 # The simulator tests' scenario helpers (header-only).
 target_include_directories(test_eval PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim)

@@ -19,7 +19,6 @@ class LevelHoverAssistant final : public eval::Assistant {
     nav::NavCommand c;
     c.command.stamp = now;
     c.command.throttle = hover_throttle_;
-    c.apply_at = now;
     return c;
   }
 

@@ -51,10 +51,10 @@ TEST(Metrics, StickFollowingAndStuckTime) {
     s.d_min = 5.0;
     s.commanded_direction_clear = true;
   }
-  series[0].cause = control::FallbackCause::CorridorFailure;  // not counted: constrained
-  series[1].d_min = 0.5;                                      // not counted: near an obstacle
-  series[2].velocity = Vec3::Zero();                          // stuck against a clear corridor
-  series[3].velocity = Vec3::Zero();                          // hovering, the stick's way blocked
+  series[0].cause = nav::FallbackCause::CorridorFailure;  // not counted: constrained
+  series[1].d_min = 0.5;                                  // not counted: near an obstacle
+  series[2].velocity = Vec3::Zero();                      // stuck against a clear corridor
+  series[3].velocity = Vec3::Zero();                      // hovering, the stick's way blocked
   series[3].commanded_direction_clear = false;
   const StickFollowing f = stickFollowing(series, 1.3);
   EXPECT_EQ(f.samples, 8u);

@@ -1,5 +1,5 @@
 slopenav_test(test_nav
-  SOURCES test_nav_config.cpp test_navigation_stack.cpp test_truth_registration.cpp
-  DEPS slopenav::nav slopenav::sim)
+  SOURCES test_nav_config.cpp test_navigation_stack_inputs.cpp test_navigation_stack.cpp
+  DEPS slopenav::nav slopenav::eval)
 # The simulator tests' scenario helpers (header-only).
 target_include_directories(test_nav PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim)

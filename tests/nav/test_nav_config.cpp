@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
 
 #include "sim_fixture.hpp"
+#include "slopenav/nav/fallback_cause.hpp"
 #include "slopenav/nav/nav_config.hpp"
 
 using namespace slopenav;
@@ -35,4 +37,22 @@ TEST(NavConfig, InflationRadiiTheMapRejectsAreNamedAndLeaveTheConfigUnchanged) {
     EXPECT_DOUBLE_EQ(config.map.inflation.r_occ, before.map.inflation.r_occ);
     EXPECT_DOUBLE_EQ(config.map.inflation.r_unk, before.map.inflation.r_unk);
   }
+}
+
+TEST(NavConfig, FallbackCauseNamesAreDistinct) {
+  std::set<std::string> names;
+  for (std::size_t c = 0; c < nav::kFallbackCauseCount; ++c) {
+    names.insert(nav::toString(static_cast<nav::FallbackCause>(c)));
+  }
+  EXPECT_EQ(names.size(), nav::kFallbackCauseCount);
+  EXPECT_EQ(names.count("unknown"), 0u);
+}
+
+TEST(NavConfig, LocalizationIsLioOrExternal) {
+  const auto settings = [](const std::string& value) {
+    return nav::NavSettings::fromYaml(ConfigNode::fromString("localization: " + value + "\n", "nav.yaml"));
+  };
+  EXPECT_EQ(settings("lio").localization, nav::Localization::Lio);
+  EXPECT_EQ(settings("external").localization, nav::Localization::External);
+  EXPECT_THROW(settings("truth"), ConfigError);
 }

@@ -5,11 +5,13 @@
 #include <sstream>
 
 #include "sim_fixture.hpp"
+#include "slopenav/eval/assistant.hpp"
+#include "slopenav/eval/closed_loop.hpp"
 #include "slopenav/nav/navigation_stack.hpp"
 #include "slopenav/sim/simulator.hpp"
 
 using namespace slopenav;
-using control::FallbackCause;
+using nav::FallbackCause;
 
 namespace {
 
@@ -17,7 +19,8 @@ namespace {
 // Boxes stand on every side, turned differently, so that the LiDAR sees faces along every axis:
 // over flat ground with only one face in view, LiDAR odometry has nothing to fix the other
 // horizontal axis (a degenerate view, where no LIO can hold a position).
-sim::Scenario boxYard(const std::string& segments = "", bool only_one_box = false) {
+sim::Scenario boxYard(const std::string& segments = "", bool only_one_box = false,
+                      const std::string& faults = "") {
   std::ostringstream yaml;
   yaml << R"(
 description: "test: a yard of boxes"
@@ -34,17 +37,39 @@ world:
     - {position: [3, -5], size_m: [1, 1, 4], yaw_deg: 10}
 )") << R"(pilot:
   waypoints: [{p: [0, 0, 1.5], hold_s: 100}]
-)" << segments;
+)" << segments
+       << faults;
   // One file per test: ctest runs tests in parallel processes.
   const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   return sim::fixture::scenarioFromText("nav_test_" + name, yaml.str());
 }
 
-// What happened in a closed-loop run, and the faults to inject into the drone's inputs.
+// Our stack in the closed loop, with every command it sends recorded.
+class RecordingAssistant final : public eval::Assistant {
+ public:
+  RecordingAssistant(const nav::NavConfig& config, const sim::SimulatorConfig& sim_config,
+                     const eval::NavAssistantOptions& options)
+      : nav_(config, std::make_shared<msgs::Mid360Pattern>(sim_config.lidar.pattern), options) {}
+  std::string name() const override { return nav_.name(); }
+  void onOutputs(const sim::SensorOutputs& outputs, const sim::Simulator& sim) override {
+    nav_.onOutputs(outputs, sim);
+  }
+  std::optional<nav::NavCommand> tick(TimeNs now) override {
+    auto command = nav_.tick(now);
+    if (command) commands.push_back(command->command);
+    return command;
+  }
+  std::optional<msgs::Odometry> odometry() const override { return nav_.odometry(); }
+  const nav::NavigationStack& stack() const { return nav_.stack(); }
+
+  std::vector<msgs::BodyRateThrust> commands;
+
+ private:
+  eval::NavAssistant nav_;
+};
+
+// What happened in a closed-loop run (eval::flyClosedLoop) of a scenario, faults included.
 struct ClosedLoopRun {
-  std::function<bool(TimeNs)> drop_lidar = [](TimeNs) { return false; };
-  std::function<bool(TimeNs)> drop_imu = [](TimeNs) { return false; };
-  std::function<void(msgs::JoystickCommand&, TimeNs)> edit_joystick = [](msgs::JoystickCommand&, TimeNs) {};
   bool ground_truth = false;
   std::function<void(nav::NavConfig&)> edit_config = [](nav::NavConfig&) {};
 
@@ -56,44 +81,36 @@ struct ClosedLoopRun {
   std::vector<msgs::BodyRateThrust> commands;
   nav::FallbackStats fallbacks;
   msgs::OdometrySource odometry_source = msgs::OdometrySource::Lio;
+  std::vector<std::uint64_t> fault_hits;
 
   void fly(const sim::Scenario& scenario, double seconds, double settle) {
     const sim::SimulatorConfig sim_config = sim::SimulatorConfig::load(sim::fixture::configDir());
     nav::NavConfig config = nav::NavConfig::load(sim::fixture::configDir());
-    config.settings.ground_truth_odometry = ground_truth;
     edit_config(config);
-    nav::NavigationStack stack(config);
+    eval::NavAssistantOptions options;
+    options.ground_truth_odometry = ground_truth;
+    RecordingAssistant assistant(config, sim_config, options);
     sim::Simulator sim(scenario, sim_config, 11);
     start = sim.truthState().position;
-    while (sim.now() < fromSeconds(seconds)) {
-      sim.step();
-      sim::SensorOutputs out = sim.takeOutputs();
-      const TimeNs t = sim.now();
-      if (out.imu && !drop_imu(t)) {
-        if (ground_truth) stack.onTruthOdometry(sim.truthOdometry());
-        stack.onImu(*out.imu);
-      }
-      if (out.lidar && !drop_lidar(t)) stack.onLidarFrame(*out.lidar);
-      if (out.joystick) {
-        edit_joystick(*out.joystick, t);
-        stack.onJoystick(*out.joystick);
-      }
-      if (auto c = stack.tick(t)) {
-        sim.setCommand(c->command);
-        commands.push_back(c->command);
-        max_rate = std::max(max_rate, c->command.body_rate.norm());
-        min_throttle = std::min(min_throttle, c->command.throttle);
-        max_throttle = std::max(max_throttle, c->command.throttle);
-      }
-      if (toSeconds(t) > settle)
-        max_speed_after = std::max(max_speed_after, sim.truthState().velocity.norm());
+    eval::RunSettings settings;
+    settings.duration = fromSeconds(seconds);
+    const eval::FlightRecord record = eval::flyClosedLoop(sim, assistant, settings);
+    for (const eval::SeriesSample& s : record.series) {
+      if (s.t > settle) max_speed_after = std::max(max_speed_after, s.velocity.norm());
+    }
+    commands = assistant.commands;
+    for (const msgs::BodyRateThrust& c : commands) {
+      max_rate = std::max(max_rate, c.body_rate.norm());
+      min_throttle = std::min(min_throttle, c.throttle);
+      max_throttle = std::max(max_throttle, c.throttle);
     }
     end = sim.truthState().position;
-    contacts = sim.contacts().size();
-    fallbacks = stack.fallbacks();
-    if (stack.odometry()) odometry_source = stack.odometry()->source;
+    contacts = record.contacts.size();
+    fallbacks = assistant.stack().fallbacks();
+    if (assistant.odometry()) odometry_source = assistant.odometry()->source;
+    fault_hits = sim.faults().hits();
   }
-  std::uint64_t episodes(FallbackCause c) const { return fallbacks.episodes[static_cast<std::size_t>(c)]; }
+  std::uint64_t episodes(FallbackCause c) const { return fallbacks.episodesOf(c); }
   std::uint64_t planningFailures() const {
     std::uint64_t n = 0;
     for (const auto& [stage, count] : fallbacks.planning_failures) n += count;
@@ -123,10 +140,11 @@ TEST(NavigationStack, HoldsAHoverWithCentredSticks) {
 
 TEST(NavigationStack, LidarDropoutBrakesHoldsAndRecovers) {
   ClosedLoopRun run;
-  run.drop_lidar = [](TimeNs t) { return t > fromSeconds(4.0) && t < fromSeconds(5.5); };
   // The pilot pushes forward the whole time: the drone must stop while blind.
-  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 6, forward: 0.4, left: 0, up: 0, yaw: 0}\n"),
+  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 6, forward: 0.4, left: 0, up: 0, yaw: 0}\n",
+                  false, "faults: [{type: lidar_dropout, start_s: 4, duration_s: 1.5}]\n"),
           8.0, 0.0);
+  EXPECT_GT(run.fault_hits.at(0), 0u);
   EXPECT_GE(run.episodes(FallbackCause::StaleMap), 1u);
   EXPECT_EQ(run.contacts, 0u);
   run.expectBoundedCommands(controllerConfig());
@@ -134,12 +152,12 @@ TEST(NavigationStack, LidarDropoutBrakesHoldsAndRecovers) {
 
 TEST(NavigationStack, InvalidAndLostJoystickBrake) {
   ClosedLoopRun run;
-  run.edit_joystick = [](msgs::JoystickCommand& j, TimeNs t) {
-    if (t > fromSeconds(4.0) && t < fromSeconds(4.5)) j.forward = std::nan("");
-    if (t > fromSeconds(6.0)) j.stamp = fromSeconds(6.0);  // the link is lost: the last command ages
-  };
-  run.fly(boxYard("  segments:\n    - {start_s: 2, duration_s: 8, forward: 0.4, left: 0, up: 0, yaw: 0}\n"),
-          9.0, 0.0);
+  run.fly(
+      boxYard("  segments:\n    - {start_s: 2, duration_s: 8, forward: 0.4, left: 0, up: 0, yaw: 0}\n", false,
+              "faults:\n"
+              "  - {type: invalid_sticks, start_s: 4, duration_s: 0.5}\n"
+              "  - {type: joystick_loss, start_s: 6, duration_s: 10}\n"),
+      9.0, 0.0);
   EXPECT_GE(run.episodes(FallbackCause::InvalidJoystick), 1u);
   EXPECT_GE(run.episodes(FallbackCause::StaleJoystick), 1u);
   EXPECT_EQ(run.contacts, 0u);
@@ -148,8 +166,8 @@ TEST(NavigationStack, InvalidAndLostJoystickBrake) {
 
 TEST(NavigationStack, ImuGapIsSurvived) {
   ClosedLoopRun run;
-  run.drop_imu = [](TimeNs t) { return t > fromSeconds(4.0) && t < fromSeconds(4.15); };
-  run.fly(boxYard(), 7.0, 5.0);
+  run.fly(boxYard("", false, "faults: [{type: imu_gap, start_s: 4, duration_s: 0.15}]\n"), 7.0, 5.0);
+  EXPECT_GT(run.fault_hits.at(0), 0u);
   EXPECT_EQ(run.contacts, 0u);
   EXPECT_LT(run.max_speed_after, 0.5);
   run.expectBoundedCommands(controllerConfig());

@@ -168,7 +168,7 @@ Approach recordApproach(const control::ControllerConfig& config, const QpBenchOp
 void QpRecording::add(const control::MpcController& controller, const Command& command, double track_ms,
                       std::size_t corridor_faces) {
   track_ms_.push_back(track_ms);
-  ++causes_[static_cast<std::size_t>(command.cause)];
+  if (command.fault != control::ControlFault::None) ++faults_[control::toString(command.fault)];
   faces_.push_back(static_cast<double>(corridor_faces));
   const control::MpcProblem& problem = controller.problem();
   if (constraint_matrices_.empty() || constraint_matrices_.back() != problem.constraintMatrix()) {
@@ -275,13 +275,7 @@ nlohmann::json QpRecording::replay(const control::ControllerConfig& config, int 
     oracle_violation = std::max(oracle_violation, problem.constraintViolation(solutions[k]));
   }
 
-  nlohmann::json fallbacks = nlohmann::json::object();
-  for (int c = 1; c < control::kFallbackCauseCount; ++c) {
-    if (causes_[static_cast<std::size_t>(c)] > 0) {
-      fallbacks[control::toString(static_cast<control::FallbackCause>(c))] =
-          causes_[static_cast<std::size_t>(c)];
-    }
-  }
+  nlohmann::json fallbacks = faults_;
   const double qp_median = median(qp_ms);
   const double ipopt_median = median(ipopt_ms);
   nlohmann::json out;

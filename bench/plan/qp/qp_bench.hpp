@@ -7,9 +7,10 @@
 //   - our solver rebuilt and cold-started every tick (what the released code does with OSQP),
 //   - Ipopt (the independent peer and oracle), on every `oracle_every`-th QP.
 
-#include <array>
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "slopenav/control/mpc_controller.hpp"
@@ -50,7 +51,7 @@ class QpRecording {
   std::vector<Tick> ticks_;
   std::vector<double> track_ms_;
   std::vector<double> faces_;
-  std::array<int, control::kFallbackCauseCount> causes_{};
+  std::map<std::string, int> faults_;  ///< the controller's own faults by name
 };
 
 struct QpBenchOptions {

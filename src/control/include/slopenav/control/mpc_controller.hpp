@@ -8,6 +8,8 @@
 //            episode with one hold point: where the braking stops, so that a long brake-and-hold
 //            does not drift;
 //   hoverWithoutEstimate(): hover throttle, zero rates, while there is no estimate at all.
+// A brake or hover the caller asks for carries no fault of the controller's; the caller records
+// its own reason.
 // track() falls back to brake() by itself on stale or invalid odometry, path or corridor, and on
 // a QP that cannot be solved. Every command says which mode produced it and why; none is ever
 // computed without the acceleration and jerk limits, and none ignores a valid corridor.
@@ -34,24 +36,20 @@
 
 namespace slopenav::control {
 
-/// Why a command is not plain tracking. The navigation stack counts these.
-enum class FallbackCause : std::uint8_t {
-  None,             ///< tracking
+/// What the controller itself found wrong with its inputs or its QP, when a command is not plain
+/// tracking for a reason of its own. A brake the caller asked for carries None: the caller knows
+/// why it asked (the navigation stack counts both, see nav/fallback_cause.hpp).
+enum class ControlFault : std::uint8_t {
+  None,             ///< nothing wrong here (tracking, or a brake the caller asked for)
   CorridorFailure,  ///< no corridor, an empty one, or one with non-finite faces
   QpInfeasible,     ///< the QP is infeasible even with the recovery relaxation
   QpNotSolved,      ///< the solver stopped without a solution (iteration limit, numerical trouble)
   StaleOdometry,    ///< odometry older than fallback.odometry_timeout
-  StaleMap,         ///< the map stopped updating (detected by the caller)
   StalePlan,        ///< reference path or corridor older than fallback.plan_timeout
-  InvalidJoystick,  ///< NaN or out-of-range joystick input (detected by the caller)
   InvalidOdometry,  ///< non-finite odometry: no state to brake from
   InvalidPath,      ///< empty path, non-finite point, speed or yaw reference
-  StaleJoystick,    ///< no RC command for too long: the pilot's link is lost (detected by the caller)
-  LioDegenerate,    ///< the LiDAR-inertial odometry reports a degenerate view (detected by the caller)
-  LioNotReady,      ///< the odometry is still initialising (detected by the caller)
 };
-inline constexpr int kFallbackCauseCount = 13;
-const char* toString(FallbackCause cause);
+const char* toString(ControlFault fault);
 
 enum class CommandMode : std::uint8_t {
   Tracking,          ///< the MPC following the reference path
@@ -83,7 +81,7 @@ struct ControllerConfig {
 struct Command {
   msgs::BodyRateThrust output;  ///< what goes to the autopilot
   CommandMode mode = CommandMode::LevelHover;
-  FallbackCause cause = FallbackCause::None;
+  ControlFault fault = ControlFault::None;
   qp::SolveResult qp;               ///< the last QP solve behind this command (iterations = 0 if none)
   int qp_solves = 0;                ///< QP solves this tick (a relaxed retry or a brake adds one)
   int qp_iterations = 0;            ///< ADMM iterations over those solves
@@ -115,12 +113,11 @@ class MpcController {
   const Command& track(const msgs::Odometry& odom, const msgs::ReferencePath& path,
                        const msgs::Corridor& corridor, TimeNs now);
   /// Brakes to a hover: inside `corridor` (usually lastValidCorridor(); may be null) if the QP can
-  /// be solved there, else with the jerk-limited brake law. `cause` is recorded in the command.
-  const Command& brake(const msgs::Odometry& odom, const msgs::Corridor* corridor, FallbackCause cause,
-                       TimeNs now);
+  /// be solved there, else with the jerk-limited brake law.
+  const Command& brake(const msgs::Odometry& odom, const msgs::Corridor* corridor, TimeNs now);
   /// There is no state estimate at all (the estimator is still initialising): hover throttle and
-  /// zero body rates, the autopilot's rate loop holding the attitude. `cause` is recorded.
-  const Command& hoverWithoutEstimate(FallbackCause cause, TimeNs now);
+  /// zero body rates, the autopilot's rate loop holding the attitude.
+  const Command& hoverWithoutEstimate(TimeNs now);
 
   /// The last corridor a tracking solve succeeded in, or null.
   const msgs::Corridor* lastValidCorridor() const {
@@ -138,16 +135,16 @@ class MpcController {
   void warmStartFor(TimeNs state_stamp);
   bool violatesAtStart(const KinematicState& x0) const;
   void computeRelaxation(const KinematicState& x0);
-  const Command& brakeFrom(const msgs::Odometry& odom, const msgs::Corridor* corridor, FallbackCause cause,
+  const Command& brakeFrom(const msgs::Odometry& odom, const msgs::Corridor* corridor, ControlFault fault,
                            TimeNs now, bool try_corridor, bool after_failed_solve);
-  const Command& jerkLimitedBrake(const KinematicState& x0, const msgs::Odometry& odom, FallbackCause cause,
+  const Command& jerkLimitedBrake(const KinematicState& x0, const msgs::Odometry& odom, ControlFault fault,
                                   TimeNs now, bool fix_hold);
   void endBrakeEpisode() {
     has_hold_point_ = false;
     hold_point_fixed_ = false;
   }
   /// Hover throttle, levelling `attitude` when it is usable (null: none known, zero rates).
-  const Command& levelHover(const Quat* attitude, FallbackCause cause, TimeNs now);
+  const Command& levelHover(const Quat* attitude, ControlFault fault, TimeNs now);
   void commandFromSolution(const KinematicState& x0, const msgs::Odometry& odom, double yaw_reference,
                            TimeNs now);
   void sendFlatOutputs(const KinematicState& present, const Vec3& jerk, double vertical_acceleration_ahead,

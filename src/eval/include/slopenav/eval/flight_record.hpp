@@ -7,6 +7,7 @@
 
 #include "slopenav/common/pose.hpp"
 #include "slopenav/control/mpc_controller.hpp"
+#include "slopenav/nav/fallback_cause.hpp"
 #include "slopenav/sim/simulator.hpp"
 
 namespace slopenav::eval {
@@ -22,7 +23,7 @@ struct SeriesSample {
   double battery_percent = 0.0;
   vehicle::LedState led;
   control::CommandMode mode = control::CommandMode::LevelHover;
-  control::FallbackCause cause = control::FallbackCause::None;
+  nav::FallbackCause cause = nav::FallbackCause::None;
   bool commanded_direction_clear = false;  ///< the body fits 2 m along the stick's direction
   bool pilot_manual = false;               ///< the pilot's mode switch at manual: the sticks fly the drone
 };

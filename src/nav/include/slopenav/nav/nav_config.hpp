@@ -1,18 +1,25 @@
 #pragma once
 // The configuration of the navigation stack: its own settings (config/nav.yaml) and those of the
-// modules it owns (lio.yaml, map.yaml, planner.yaml, control.yaml, and the scan pattern of
-// lidar.yaml, which the mapping module needs to recover the beams that returned nothing).
+// modules it owns (lio.yaml, map.yaml, planner.yaml, control.yaml). The LiDAR's scan pattern is
+// not configuration but a part of the sensor, given to the stack by whoever builds it.
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 
 #include "slopenav/control/mpc_controller.hpp"
 #include "slopenav/lio/lio_config.hpp"
 #include "slopenav/mapping/map_config.hpp"
-#include "slopenav/msgs/mid360_pattern.hpp"
 #include "slopenav/planning/planner_config.hpp"
 
 namespace slopenav::nav {
+
+/// Where the stack's odometry and registered frames come from.
+enum class Localization : std::uint8_t {
+  Lio,       ///< its own LiDAR-inertial odometry, from the LiDAR frames and IMU samples
+  External,  ///< given from outside: another estimator, or the simulator's truth (fault isolation)
+};
+const char* toString(Localization localization);
 
 struct NavSettings {
   double path_rate_hz = 10.0;       ///< reference path and corridor (the paper's 10 Hz)
@@ -21,12 +28,7 @@ struct NavSettings {
   double map_timeout_s = 0.2;       ///< map silence (LiDAR dropout) after which it brakes
   /// Consecutive degenerate LIO updates before braking (one odd frame is not a failure).
   int degenerate_updates_to_brake = 3;
-  /// Odometry from the simulator's truth instead of the LIO (for isolating faults); stamped
-  /// on every output it touches.
-  bool ground_truth_odometry = false;
-  /// Delay each module's output by its measured compute time (makes latency part of a
-  /// simulated experiment; results then depend on the machine and are not bit-reproducible).
-  bool inject_latency = false;
+  Localization localization = Localization::Lio;
 
   static NavSettings fromYaml(const ConfigNode& node);
 };
@@ -37,10 +39,8 @@ struct NavConfig {
   mapping::MapConfig map;
   planning::PlannerConfig planner;
   control::ControllerConfig controller;
-  msgs::Mid360PatternConfig pattern;
 
-  /// Loads every file from the configuration folder; unknown keys are errors (lidar.yaml's
-  /// simulator sections are left to the simulator).
+  /// Loads every file from the configuration folder; unknown keys are errors.
   static NavConfig load(const std::filesystem::path& config_dir);
 
   /// The user-defined obstacle avoidance distance d_0 is the occupied inflation radius r_occ;

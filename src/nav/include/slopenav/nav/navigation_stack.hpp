@@ -1,7 +1,8 @@
 #pragma once
 // The navigation stack of the drone: localization, mapping, planning and control at the paper's
 // rates, fed only with what a real drone has (IMU samples, LiDAR frames, joystick commands) and
-// commanding body rates and throttle.
+// commanding body rates and throttle. It holds only what flies: the same object runs in the
+// simulator's closed loop, in a recorded flight's replay and on the drone.
 //
 //   onImu()        200 Hz  LIO propagation -> odometry; a frame the LIO registers is inserted
 //                          into the map at once (30 Hz)
@@ -11,6 +12,10 @@
 //                          local goal, reference path, corridor) and the MPC when due (100 Hz),
 //                          and returns the command when the MPC ran
 //
+// With `localization: external` the stack's own LIO is off and the odometry and registered
+// frames come from outside, through onOdometry() and onRegisteredFrame() (another estimator on
+// the drone, or the simulator's truth when a flight isolates faults).
+//
 // Failures brake and hold, inside the last valid corridor when there is one: invalid or lost
 // joystick, stale map (LiDAR dropout), stale odometry (IMU gap), LIO not ready or degenerate,
 // no path or no corridor, an infeasible or unsolved QP. Each is counted by cause, as episodes
@@ -19,24 +24,25 @@
 
 #include <array>
 #include <cstdint>
-#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <utility>
-#include <vector>
 
+#include "slopenav/common/stats.hpp"
 #include "slopenav/control/mpc_controller.hpp"
 #include "slopenav/lio/lidar_inertial_odometry.hpp"
 #include "slopenav/mapping/occupancy_map.hpp"
+#include "slopenav/msgs/beam_pattern.hpp"
 #include "slopenav/msgs/body_rate_thrust.hpp"
 #include "slopenav/msgs/imu.hpp"
 #include "slopenav/msgs/joystick.hpp"
 #include "slopenav/msgs/lidar.hpp"
 #include "slopenav/msgs/odometry.hpp"
+#include "slopenav/msgs/registered_frame.hpp"
+#include "slopenav/nav/fallback_cause.hpp"
 #include "slopenav/nav/nav_config.hpp"
-#include "slopenav/nav/truth_registration.hpp"
 #include "slopenav/planning/frontend.hpp"
 
 namespace slopenav::nav {
@@ -44,47 +50,60 @@ namespace slopenav::nav {
 /// The command of one MPC tick.
 struct NavCommand {
   msgs::BodyRateThrust command;
-  /// When the command reaches the autopilot: the tick time, plus the MPC's compute time when
-  /// latency injection is on.
-  TimeNs apply_at = 0;
   control::CommandMode mode = control::CommandMode::LevelHover;
-  control::FallbackCause cause = control::FallbackCause::None;
+  FallbackCause cause = FallbackCause::None;
 };
 
-/// Compute time of each module, one sample per call, milliseconds.
+/// Compute time of each module, milliseconds, in bounded memory (see StreamingSummary).
 struct NavTimings {
-  std::vector<double> lio_imu_ms;   ///< IMU propagation to odometry (the 200 Hz output's latency)
-  std::vector<double> lio_scan_ms;  ///< one LiDAR frame: undistortion, update, map insertion
-  std::vector<double> map_ms;       ///< one registered frame into the occupancy map
-  std::vector<double> frontend_ms;  ///< local goal + reference path + corridor
-  std::vector<double> mpc_ms;       ///< MPC + flatness
+  StreamingSummary lio_imu;   ///< IMU propagation to odometry (the 200 Hz output's latency)
+  StreamingSummary lio_scan;  ///< one LiDAR frame: undistortion, update
+  StreamingSummary map;       ///< one registered frame into the occupancy map
+  StreamingSummary frontend;  ///< local goal + reference path + corridor
+  StreamingSummary mpc;       ///< MPC + flatness
 };
 
 struct FallbackStats {
-  std::array<std::uint64_t, control::kFallbackCauseCount> episodes{};
-  std::array<std::uint64_t, control::kFallbackCauseCount> ticks{};
+  std::array<std::uint64_t, kFallbackCauseCount> episodes{};
+  std::array<std::uint64_t, kFallbackCauseCount> ticks{};
   std::uint64_t mpc_ticks = 0;
   /// Frontend runs whose plan failed (the corridor_failure fallback), by the stage that failed
   /// and its status, e.g. "corridor: seed_too_close_to_obstacle", "path: start_escape_failed".
   std::map<std::string, std::uint64_t> planning_failures;
+
+  std::uint64_t episodesOf(FallbackCause c) const { return episodes[static_cast<std::size_t>(c)]; }
+  std::uint64_t ticksOf(FallbackCause c) const { return ticks[static_cast<std::size_t>(c)]; }
+};
+
+/// Inputs the stack skipped because its localization does not use them (a wiring fault of the
+/// integration: LiDAR frames with external localization, odometry or registered frames with
+/// its own LIO).
+struct SkippedInputs {
+  std::uint64_t lidar_frames = 0;
+  std::uint64_t odometry = 0;
+  std::uint64_t registered_frames = 0;
 };
 
 class NavigationStack {
  public:
-  explicit NavigationStack(const NavConfig& config);
+  /// `pattern` is the LiDAR's scan pattern, which recovers the beams of returns that came back as
+  /// points at the origin (no return, or the near-range blind zone). Throws ConfigError without one.
+  NavigationStack(const NavConfig& config, std::shared_ptr<const msgs::BeamPattern> pattern);
 
   void onImu(const msgs::ImuSample& sample);
   void onLidarFrame(msgs::LidarFrame frame);
   void onJoystick(const msgs::JoystickCommand& joystick);
-  /// The simulator's truth, used only when settings.ground_truth_odometry is on (else ignored).
-  void onTruthOdometry(const msgs::Odometry& truth);
+  /// External localization only: the odometry to fly with (its source is kept as given).
+  void onOdometry(const msgs::Odometry& odometry);
+  /// External localization only: a frame registered in the world, into the map.
+  void onRegisteredFrame(msgs::RegisteredFrame frame);
 
   std::optional<NavCommand> tick(TimeNs now);
 
   const NavConfig& config() const { return config_; }
   const mapping::OccupancyMap& map() const { return *map_; }
   const lio::LidarInertialOdometry& lio() const { return *lio_; }
-  /// The latest odometry the stack flies with (LIO, or truth with the switch on).
+  /// The latest odometry the stack flies with.
   const std::optional<msgs::Odometry>& odometry() const { return odometry_; }
   const planning::FrontendOutput& lastPlan() const { return plan_; }
   /// The controller's last command with its prediction; null before the first MPC tick.
@@ -93,45 +112,38 @@ class NavigationStack {
   const control::MpcController& controller() const { return *controller_; }
   const NavTimings& timings() const { return timings_; }
   const FallbackStats& fallbacks() const { return fallbacks_; }
+  const SkippedInputs& skippedInputs() const { return skipped_; }
   const mapping::FrameStats& lastMapStats() const { return map_stats_; }
-  /// The last frame registered in the world (kept until taken), for the evaluator's point cloud.
+  /// The last frame inserted into the map (kept until taken), for a viewer or a recorded cloud.
   std::optional<msgs::RegisteredFrame> takeRegisteredFrame() {
     return std::exchange(registered_out_, std::nullopt);
   }
 
  private:
-  void insertIntoMap(msgs::RegisteredFrame frame, TimeNs now, double upstream_ms);
-  void releaseDelayedFrames(TimeNs now);
+  bool ownLio() const { return config_.settings.localization == Localization::Lio; }
+  void insertIntoMap(msgs::RegisteredFrame frame);
   void runFrontend(TimeNs now);
-  const control::Command& runBackend(TimeNs now);
-  control::FallbackCause inputFailure(TimeNs now) const;
-  void countCause(control::FallbackCause cause);
-  TimeNs delayOf(double compute_ms) const;
+  const control::Command& runBackend(TimeNs now, FallbackCause cause);
+  FallbackCause inputFailure(TimeNs now) const;
+  void countCause(FallbackCause cause);
 
   NavConfig config_;
-  msgs::Mid360Pattern pattern_;
+  std::shared_ptr<const msgs::BeamPattern> pattern_;
   std::unique_ptr<lio::LidarInertialOdometry> lio_;
   std::unique_ptr<mapping::OccupancyMap> map_;
   planning::Frontend frontend_;
   std::unique_ptr<control::MpcController> controller_;
-  TruthRegistration truth_registration_;
 
   std::optional<msgs::Odometry> odometry_;
   std::optional<msgs::JoystickCommand> joystick_;
   planning::FrontendOutput plan_;
-  planning::FrontendOutput pending_plan_;
-  TimeNs pending_plan_release_ = -1;
-  control::FallbackCause plan_cause_ = control::FallbackCause::LioNotReady;
-  control::FallbackCause pending_plan_cause_ = control::FallbackCause::LioNotReady;
+  FallbackCause plan_cause_ = FallbackCause::LioNotReady;
   const control::Command* last_command_ = nullptr;
-  control::FallbackCause last_cause_ = control::FallbackCause::None;
+  FallbackCause last_cause_ = FallbackCause::None;
   int degenerate_streak_ = 0;
   std::size_t seen_degenerate_updates_ = 0;
   std::size_t seen_updates_ = 0;
 
-  /// Registered frames waiting for the time their computation would have ended (latency).
-  std::deque<std::pair<TimeNs, msgs::RegisteredFrame>> delayed_frames_;
-  double last_map_ms_ = 0.0;
   std::optional<msgs::RegisteredFrame> registered_out_;
   mapping::FrameStats map_stats_;
 
@@ -141,6 +153,7 @@ class NavigationStack {
   TimeNs next_mpc_tick_ = 0;
   NavTimings timings_;
   FallbackStats fallbacks_;
+  SkippedInputs skipped_;
 };
 
 }  // namespace slopenav::nav

@@ -1,12 +1,12 @@
 #include <gtest/gtest.h>
 
-#include "slopenav/nav/truth_registration.hpp"
+#include "slopenav/eval/truth_registration.hpp"
 
 using namespace slopenav;
 
 TEST(TruthRegistration, PlacesPointsWithThePoseAtTheirFiringTime) {
   const Pose lidar_in_body{Vec3(0, 0, 0.1), Quat::Identity()};
-  nav::TruthRegistration registration(lidar_in_body);
+  eval::TruthRegistration registration(lidar_in_body);
   // The body moves along x at 2 m/s.
   for (TimeNs t = 0; t <= fromSeconds(0.1); t += fromSeconds(0.005)) {
     msgs::Odometry truth;

@@ -9,7 +9,7 @@
 #include "slopenav/msgs/odometry.hpp"
 #include "slopenav/msgs/registered_frame.hpp"
 
-namespace slopenav::nav {
+namespace slopenav::eval {
 
 class TruthRegistration {
  public:
@@ -26,4 +26,4 @@ class TruthRegistration {
   std::deque<msgs::LidarFrame> frames_;
 };
 
-}  // namespace slopenav::nav
+}  // namespace slopenav::eval

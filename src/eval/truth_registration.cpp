@@ -1,6 +1,6 @@
-#include "slopenav/nav/truth_registration.hpp"
+#include "slopenav/eval/truth_registration.hpp"
 
-namespace slopenav::nav {
+namespace slopenav::eval {
 
 namespace {
 constexpr TimeNs kTruthHistory = kNsPerSecond / 2;
@@ -41,4 +41,4 @@ std::optional<msgs::RegisteredFrame> TruthRegistration::takeRegistered() {
   return out;
 }
 
-}  // namespace slopenav::nav
+}  // namespace slopenav::eval
