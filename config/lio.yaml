@@ -16,7 +16,7 @@ initialisation:
   max_accel_std_ratio: 0.05  # per-axis std of the specific force over its mean norm, > 0
   max_gyro_std: 0.05         # rad/s, per axis, > 0
   max_gyro_mean: 0.1         # rad/s; a larger mean rate is a rotation, not a bias, > 0
-  max_wait_s: 2.0            # initialise anyway (with a warning) after this long, >= 0
+  max_norm_error: 0.02       # |mean specific force| within this fraction of 1 g; a moving or windblown start is refused, (0, 0.5]
 
 # Placement of the world frame (z up) and the prior of the state at initialisation.
 initial_state:

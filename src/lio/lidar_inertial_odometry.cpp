@@ -73,11 +73,14 @@ std::optional<msgs::Odometry> LidarInertialOdometry::addImu(const msgs::ImuSampl
 
   if (!initialised()) {
     const auto init = initializer_.add(sample);
+    stats_.init_windows_rejected = initializer_.rejectedWindows();
     if (!init) {
-      if (initializer_.sawMotion() && !warned_not_static_) {
+      if (stats_.init_windows_rejected > 0 && !warned_not_static_) {
         warned_not_static_ = true;
-        spdlog::warn("lio: the IMU is not static; waiting up to {:.1f} s for a static window to initialise",
-                     config_.initialisation.max_wait_s);
+        spdlog::warn(
+            "lio: the IMU is not static at t={} ns; no start until it is (a moving start tilts the "
+            "whole estimate)",
+            sample.stamp);
       }
       return std::nullopt;
     }
@@ -109,7 +112,7 @@ void LidarInertialOdometry::initialise(const ImuInitialisation& init) {
   init_stamp_ = init.stamp;
   accel_scale_ = init.accel_scale;
   accel_unit_ = init.unit;
-  init_status_ = init.static_start ? InitStatus::Initialised : InitStatus::InitialisedWhileMoving;
+  init_status_ = InitStatus::Initialised;
 
   // Body attitude: "up" measured by the IMU becomes world z, heading as configured.
   const Vec3 up_in_body = imu_in_body_.rotate(init.up_in_imu);
@@ -141,18 +144,11 @@ void LidarInertialOdometry::initialise(const ImuInitialisation& init) {
   output_previous_rate_ = init.last_reading.angular_velocity - state_.gyro_bias;
   output_previous_stamp_ = init.stamp;
 
-  if (init.static_start) {
-    spdlog::info(
-        "lio: initialised at t={} ns from a static IMU (accelerometer in {}, scale {:.5f}, gyro bias "
-        "[{:.4f} {:.4f} {:.4f}] rad/s)",
-        init.stamp, unitName(init.unit), init.accel_scale, init.gyro_bias.x(), init.gyro_bias.y(),
-        init.gyro_bias.z());
-  } else {
-    spdlog::warn(
-        "lio: no static IMU window within {:.1f} s: initialised while moving at t={} ns (accelerometer in "
-        "{}); gravity direction and gyro bias are unreliable",
-        config_.initialisation.max_wait_s, init.stamp, unitName(init.unit));
-  }
+  spdlog::info(
+      "lio: initialised at t={} ns from a static IMU (accelerometer in {}, scale {:.5f}, gyro bias "
+      "[{:.4f} {:.4f} {:.4f}] rad/s)",
+      init.stamp, unitName(init.unit), init.accel_scale, init.gyro_bias.x(), init.gyro_bias.y(),
+      init.gyro_bias.z());
   // Frames that began before this moment have no IMU state to be undistorted with.
   while (!pending_.empty() && pending_.front().frame.timebase_ns < init.stamp) {
     pending_.pop_front();

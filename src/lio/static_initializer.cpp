@@ -21,7 +21,7 @@ StaticInitConfig StaticInitConfig::fromYaml(const ConfigNode& node) {
   node.read("max_accel_std_ratio", c.max_accel_std_ratio, Range::positive());
   node.read("max_gyro_std", c.max_gyro_std, Range::positive());
   node.read("max_gyro_mean", c.max_gyro_mean, Range::positive());
-  node.read("max_wait_s", c.max_wait_s, Range::nonNegative());
+  node.read("max_norm_error", c.max_norm_error, Range{0.0, 0.5, true, false});
   return c;
 }
 
@@ -29,7 +29,6 @@ StaticInitializer::StaticInitializer(const StaticInitConfig& config)
     : config_(config), window_(static_cast<std::size_t>(config.samples)) {}
 
 std::optional<ImuInitialisation> StaticInitializer::add(const msgs::ImuSample& sample) {
-  if (count_ == 0) first_stamp_ = sample.stamp;
   window_[next_] = sample;
   next_ = (next_ + 1) % window_.size();
   count_ = std::min(count_ + 1, window_.size());
@@ -54,25 +53,22 @@ std::optional<ImuInitialisation> StaticInitializer::add(const msgs::ImuSample& s
   const double norm = acc_mean.norm();
   const bool in_g = norm >= kMinNormInG && norm <= kMaxNormInG;
   const bool in_mps2 = norm >= kMinNormInMps2 && norm <= kMaxNormInMps2;
-  if (!in_g && !in_mps2) return std::nullopt;  // no unit fits: not at rest, keep waiting
-
-  const bool is_static = acc_var.cwiseSqrt().maxCoeff() <= config_.max_accel_std_ratio * norm &&
+  const double one_g = in_g ? 1.0 : kGravity;
+  const bool is_static = (in_g || in_mps2) && std::abs(norm / one_g - 1.0) <= config_.max_norm_error &&
+                         acc_var.cwiseSqrt().maxCoeff() <= config_.max_accel_std_ratio * norm &&
                          gyro_var.cwiseSqrt().maxCoeff() <= config_.max_gyro_std &&
                          gyro_mean.norm() <= config_.max_gyro_mean;
-  const bool waited_out = toSeconds(sample.stamp - first_stamp_) >= config_.max_wait_s;
   if (!is_static) {
-    saw_motion_ = true;
-    if (!waited_out) return std::nullopt;
+    ++rejected_windows_;
+    return std::nullopt;
   }
 
   ImuInitialisation init;
   init.stamp = sample.stamp;
   init.up_in_imu = acc_mean / norm;
-  // Moving, the mean rate is motion, not bias: leave the bias to the filter.
-  init.gyro_bias = is_static ? gyro_mean : Vec3::Zero();
+  init.gyro_bias = gyro_mean;
   init.accel_scale = kGravity / norm;
   init.unit = in_g ? AccelUnit::StandardGravity : AccelUnit::MetresPerSecondSquared;
-  init.static_start = is_static;
   init.last_reading = {sample.stamp, sample.angular_velocity, sample.linear_acceleration * init.accel_scale};
   return init;
 }

@@ -78,13 +78,13 @@ TEST(StaticInitializer, WaitsForAFullStaticWindow) {
   s.stamp += periodOf(200.0);
   const auto result = init.add(s);
   ASSERT_TRUE(result.has_value());
-  EXPECT_TRUE(result->static_start);
   EXPECT_NEAR(result->accel_scale, kGravity, 1e-12);
+  EXPECT_EQ(init.rejectedWindows(), 0u);
 }
 
-TEST(StaticInitializer, MovingStartWarnsAndInitialisesLateAsNotStatic) {
-  // Rotating at 0.5 rad/s from the start: no window is static, so after max_wait_s the
-  // odometry initialises anyway and says so.
+TEST(StaticInitializer, AMovingStartIsRefusedForAsLongAsItMoves) {
+  // Rotating at 0.5 rad/s from the start: no window is static, so the odometry never starts
+  // (a start from a moving window would tilt the whole estimate) and counts what it turned down.
   Trajectory spinning;
   spinning.z.base = 0.5;
   spinning.yaw.rate = 0.5;
@@ -92,15 +92,39 @@ TEST(StaticInitializer, MovingStartWarnsAndInitialisesLateAsNotStatic) {
   spinning.ramp_duration = 0.01;
   const Rig rig;
   LidarInertialOdometry lio(configMatchingTruth(spinning, rig));
-  const msgs::Odometry first = initialise(lio, spinning, ImuErrors{});
-  EXPECT_EQ(lio.initStatus(), InitStatus::InitialisedWhileMoving);
-  EXPECT_GE(toSeconds(first.stamp), lio.config().initialisation.max_wait_s);
-  // The gyro bias is left to the filter rather than set to the rotation rate.
-  EXPECT_LT(lio.state().gyro_bias.norm(), 1e-12);
+  Rng rng(5);
+  for (TimeNs t = 0; t < fromSeconds(5.0); t += periodOf(200.0)) {
+    EXPECT_FALSE(lio.addImu(imuSampleAt(spinning, t, ImuErrors{}, rng)).has_value());
+  }
+  EXPECT_EQ(lio.initStatus(), InitStatus::WaitingForStaticImu);
+  EXPECT_GT(lio.stats().init_windows_rejected, 800u);
+}
+
+TEST(StaticInitializer, ASteadilyAcceleratingStartIsRefusedByTheNormOfItsSpecificForce) {
+  // A quiet window (no vibration, no rotation) whose specific force is tilted and stretched by a
+  // steady 3 m/s^2 push: every variance test passes, the norm is 4.6 % above one g.
+  StaticInitializer init;
+  msgs::ImuSample s;
+  s.linear_acceleration = Vec3(3.0, 0.0, kGravity);
+  for (int i = 0; i < 400; ++i) {
+    s.stamp = i * periodOf(200.0);
+    EXPECT_FALSE(init.add(s).has_value());
+  }
+  EXPECT_GT(init.rejectedWindows(), 0u);
+  // The same window at rest (only a scale error of half a percent) initialises at once.
+  StaticInitializer at_rest;
+  s.linear_acceleration = Vec3(0.0, 0.0, 1.005 * kGravity);
+  std::optional<ImuInitialisation> result;
+  for (int i = 0; i < 100 && !result; ++i) {
+    s.stamp = i * periodOf(200.0);
+    result = at_rest.add(s);
+  }
+  ASSERT_TRUE(result.has_value());
+  EXPECT_NEAR(result->accel_scale, 1.0 / 1.005, 1e-12);
 }
 
 TEST(StaticInitializer, ImplausibleAccelerationNeverInitialises) {
-  // Free fall reads ~0: neither unit fits, so the odometry keeps waiting, even past max_wait_s.
+  // Free fall reads ~0: neither unit fits, so the odometry keeps waiting.
   StaticInitializer init;
   msgs::ImuSample s;
   s.linear_acceleration = Vec3(0.0, 0.0, 0.05);

@@ -9,18 +9,18 @@
 namespace slopenav::lio {
 
 enum class InitStatus : std::uint8_t {
-  WaitingForStaticImu,     ///< collecting the static window; no output yet
-  Initialised,             ///< from a static window
-  InitialisedWhileMoving,  ///< no static window within max_wait_s: gravity and bias are poor
+  WaitingForStaticImu,  ///< collecting a static window (a moving start is refused); no output yet
+  Initialised,          ///< from a static window
 };
 
 struct LioStats {
   // IMU input.
-  std::size_t imu_samples = 0;       ///< accepted
-  std::size_t imu_non_finite = 0;    ///< skipped: NaN or infinite values
-  std::size_t imu_out_of_order = 0;  ///< skipped: stamp not after the previous one (duplicates too)
-  std::size_t imu_gaps = 0;          ///< silences longer than max_imu_gap_s, propagated across
-  std::size_t lidar_silences = 0;    ///< times the filter ran on the IMU alone (no frame in time)
+  std::size_t imu_samples = 0;            ///< accepted
+  std::size_t imu_non_finite = 0;         ///< skipped: NaN or infinite values
+  std::size_t imu_out_of_order = 0;       ///< skipped: stamp not after the previous one (duplicates too)
+  std::size_t imu_gaps = 0;               ///< silences longer than max_imu_gap_s, propagated across
+  std::size_t lidar_silences = 0;         ///< times the filter ran on the IMU alone (no frame in time)
+  std::size_t init_windows_rejected = 0;  ///< IMU windows turned down as not static (no start yet)
 
   // LiDAR input.
   std::size_t frames_received = 0;

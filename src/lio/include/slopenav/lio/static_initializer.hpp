@@ -8,11 +8,12 @@
 // converts g to m/s^2 and also absorbs a small scale error (FAST-LIO2 does the same).
 //
 // A window counts as static when every axis of the specific force varies little relative to its
-// mean norm and the gyro neither varies nor reads more than a plausible bias. When no static
-// window is found within `max_wait_s`, the initialiser gives up waiting: it initialises from the
-// latest window (gravity from its mean, gyro bias left at zero for the filter to estimate) and
-// says so (static_start == false), because a vehicle that never stands still
-// still needs an estimate, and the caller must know it is a poor one.
+// mean norm, that norm is within max_norm_error of one g (in either unit: a sensor's scale error
+// is far smaller, a vehicle that accelerates or is pushed by the wind is not), and the gyro
+// neither varies nor reads more than a plausible bias. Nothing else initialises: a start that is
+// never static is refused for as long as it lasts (the windows turned down are counted), because
+// gravity taken from a moving window tilts the whole estimate. Even a static window in the air
+// only shows the thrust's direction; a drone starts standing on the ground for that reason.
 
 #include <optional>
 #include <vector>
@@ -30,7 +31,7 @@ struct StaticInitConfig {
   double max_accel_std_ratio = 0.05;  ///< per-axis std of the specific force / |mean|
   double max_gyro_std = 0.05;         ///< rad/s, per axis
   double max_gyro_mean = 0.1;         ///< rad/s: more is a rotation, not a bias
-  double max_wait_s = 2.0;            ///< give up waiting for a static window after this
+  double max_norm_error = 0.02;       ///< | |mean| / (1 g) - 1 | in the detected unit
 
   /// Reads the `initialisation` section of lio.yaml.
   static StaticInitConfig fromYaml(const ConfigNode& node);
@@ -47,8 +48,7 @@ struct ImuInitialisation {
   Vec3 gyro_bias = Vec3::Zero();   ///< rad/s
   double accel_scale = 1.0;        ///< raw accelerometer value times this is m/s^2
   AccelUnit unit = AccelUnit::MetresPerSecondSquared;
-  bool static_start = true;  ///< false when the wait ran out (poor estimate)
-  ImuReading last_reading;   ///< the window's last sample, rescaled
+  ImuReading last_reading;  ///< the window's last sample, rescaled
 };
 
 class StaticInitializer {
@@ -56,19 +56,18 @@ class StaticInitializer {
   explicit StaticInitializer(const StaticInitConfig& config = {});
 
   /// Adds a finite sample, in time order. Returns the initialisation as soon as the window is
-  /// static (or the wait is over); nothing before.
+  /// static; nothing before.
   std::optional<ImuInitialisation> add(const msgs::ImuSample& sample);
 
-  /// True once a full window was found moving (the caller's cue to warn).
-  bool sawMotion() const { return saw_motion_; }
+  /// Full windows turned down as not static, so far.
+  std::size_t rejectedWindows() const { return rejected_windows_; }
 
  private:
   StaticInitConfig config_;
   std::vector<msgs::ImuSample> window_;  // ring buffer of the last `samples` samples
   std::size_t next_ = 0;
   std::size_t count_ = 0;
-  TimeNs first_stamp_ = 0;
-  bool saw_motion_ = false;
+  std::size_t rejected_windows_ = 0;
 };
 
 }  // namespace slopenav::lio
