@@ -15,6 +15,7 @@ quadrotor:
   rotor_height_m: 0.02            # rotor plane above the centre of mass (guard spheres), [-0.5, 0.5]
   guard_sphere_radius_m: 0.098    # collision sphere per propeller guard (>= propeller radius)
   core_sphere_radius_m: 0.13      # collision sphere of the central body, (0, 2]
+  landing_gear_height_m: 0.16     # centre of mass to the feet (stands on the ground), below every sphere, (0, 2]
   integration_rate_hz: 1000.0     # RK4 rate, [500, 20000]
 
 rate_autopilot:                   # PX4-like body-rate PID, gains per axis (roll, pitch, yaw)

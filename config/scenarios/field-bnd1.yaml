@@ -10,7 +10,7 @@ description: "Field test 4, barrier 11SE-B/ND1 (Lei Yue Mun Estate): 275 m inspe
 seed: 41
 duration_s: 340
 avoidance_distance_m: 0.3          # planner override: inspection at about the drone's size
-start: {position: [-4, 4.5, 5.02], yaw_deg: 90}
+start: {position: [-4, 3, 4.51], yaw_deg: 90}   # above the take-off pad at the foot of the stairs
 
 world:
   terrain:
@@ -52,6 +52,8 @@ world:
       anchor_distance_m: 5.0
       net: true
       net_return_probability: 0.6
+  boxes:
+    - {position: [-4, 3], size_m: [1.2, 1.2, 0.2]}   # the take-off pad at the foot of the stairs
   stairs:
     - {from: [-4, 4], to: [-4, 18], width_m: 1.2, tread_m: 0.3, handrail: true}
 

@@ -10,7 +10,7 @@ description: "Field test 6 part 1, barrier 11SW-C/ND11 (Victoria Road, Pokfulam)
 seed: 11
 duration_s: 190
 avoidance_distance_m: 0.3          # planner override: inspection at about the drone's size
-start: {position: [-4, 6.5, 5.72], yaw_deg: 90}
+start: {position: [-4, 5, 5.34], yaw_deg: 90}   # above the take-off pad at the foot of the stairs
 
 world:
   terrain:
@@ -52,6 +52,8 @@ world:
       anchor_distance_m: 5.0
       net: true
       net_return_probability: 0.6
+  boxes:
+    - {position: [-4, 5], size_m: [1.2, 1.2, 0.2]}   # the take-off pad at the foot of the stairs
   stairs:
     - {from: [-4, 6], to: [-4, 18], width_m: 1.2, tread_m: 0.3, handrail: true}
 

@@ -10,7 +10,7 @@ description: "Field test 2, barrier 11SW-C/ND6 (Victoria Road, Pokfulam): 79 m i
 seed: 6
 duration_s: 130
 avoidance_distance_m: 0.3          # planner override: inspection at about the drone's size
-start: {position: [-4, 12.5, 9.31], yaw_deg: 90}
+start: {position: [-4, 11, 8.95], yaw_deg: 90}   # above the take-off pad at the foot of the stairs
 
 world:
   terrain:
@@ -52,6 +52,8 @@ world:
       anchor_distance_m: 5.0
       net: true
       net_return_probability: 0.6
+  boxes:
+    - {position: [-4, 11], size_m: [1.2, 1.2, 0.2]}   # the take-off pad at the foot of the stairs
   stairs:
     - {from: [-4, 12], to: [-4, 18], width_m: 1.2, tread_m: 0.3, handrail: true}
 

@@ -11,7 +11,7 @@ description: "Field test 3, landslide slope next to Yiu Hing Road: 426 m survey 
 seed: 23
 duration_s: 260
 avoidance_distance_m: 0.3          # planner override: inspection at about the drone's size
-start: {position: [-4, 8.5, 6.02], yaw_deg: 90}
+start: {position: [-4, 7, 5.74], yaw_deg: 90}   # above the take-off pad at the foot of the stairs
 
 world:
   terrain:
@@ -58,6 +58,8 @@ world:
       anchor_distance_m: 5.0
       net: false
       net_return_probability: 0.6
+  boxes:
+    - {position: [-4, 7], size_m: [1.2, 1.2, 0.2]}   # the take-off pad at the foot of the stairs
   stairs:
     - {from: [-4, 8], to: [-4, 18], width_m: 1.2, tread_m: 0.3, handrail: true}
 

@@ -10,7 +10,7 @@ description: "Lei Yue Mun benchmark scene (vs DJI Mavic 3): fine nets, a lone wi
 seed: 5
 duration_s: 120
 avoidance_distance_m: 0.3
-start: {position: [-4, 10.5, 9.13], yaw_deg: 90}
+start: {position: [-4, 9, 8.67], yaw_deg: 90}   # above the take-off pad at the foot of the stairs
 
 world:
   terrain:
@@ -52,6 +52,8 @@ world:
       anchor_distance_m: 5.0
       net: true
       net_return_probability: 0.6
+  boxes:
+    - {position: [-4, 9], size_m: [1.2, 1.2, 0.2]}   # the take-off pad at the foot of the stairs
   stairs:
     - {from: [-4, 10], to: [-4, 18], width_m: 1.2, tread_m: 0.3, handrail: true}
   ropes:                           # a lone wire rope across the access, where the Mavic 3 hit one

@@ -39,6 +39,8 @@ const char* toString(CommandMode mode) {
       return "brake_jerk_limited";
     case CommandMode::LevelHover:
       return "level_hover";
+    case CommandMode::OnGround:
+      return "on_ground";
   }
   return "unknown";
 }
@@ -434,6 +436,14 @@ const Command& MpcController::jerkLimitedBrake(const KinematicState& x0, const m
   const KinematicState ahead = brake_law_.advance(present, &hold_point_, config_.mpc.command_lookahead);
   sendFlatOutputs(present, brake_law_.jerk(present, &hold_point_), ahead.acceleration.z(),
                   yawOf(odom.orientation), odom, now);
+  return command_;
+}
+
+const Command& MpcController::idle(TimeNs now) {
+  beginCommand(now);
+  endBrakeEpisode();
+  command_.mode = CommandMode::OnGround;
+  command_.output.throttle = config_.flatness.throttle_min;
   return command_;
 }
 

@@ -85,8 +85,12 @@ FlightRecord flyClosedLoop(sim::Simulator& sim, Assistant& assistant, const RunS
     previous_position = state.position;
     record.max_speed = std::max(record.max_speed, state.velocity.norm());
     const sim::ProximityTruth& proximity = sim.proximity();
-    record.min_clearance = std::min(record.min_clearance, proximity.body_clearance);
-    record.min_centre_distance = std::min(record.min_centre_distance, proximity.centre_distance);
+    // Standing on the ground and climbing off it are not flying close to an obstacle.
+    if (sim.airborne()) {
+      if (record.airborne_at_s < 0.0) record.airborne_at_s = toSeconds(now);
+      record.min_clearance = std::min(record.min_clearance, proximity.body_clearance);
+      record.min_centre_distance = std::min(record.min_centre_distance, proximity.centre_distance);
+    }
 
     if (now >= next_series) {
       next_series += series_period;

@@ -52,6 +52,15 @@ TrajectoryError trajectoryError(const std::vector<StampedPose>& truth,
     e.drift_percent =
         100.0 * (start.apply(estimate.back().pose.position) - truth.back().pose.position).norm() / length;
   }
+  // The first pose anchors position and heading; roll and pitch stay the estimate's own.
+  const Quat heading = yawRotation(yawOf(truth[0].pose.orientation) - yawOf(estimate[0].pose.orientation));
+  const Pose anchor{truth[0].pose.position - heading * estimate[0].pose.position, heading};
+  e.unaligned_max_error_m = 0.0;
+  for (std::size_t i = 0; i < e.pairs; ++i) {
+    const double error = (anchor.apply(estimate[i].pose.position) - truth[i].pose.position).norm();
+    e.unaligned_max_error_m = std::max(e.unaligned_max_error_m, error);
+    e.unaligned_final_error_m = error;
+  }
   return e;
 }
 
@@ -122,6 +131,11 @@ nlohmann::json summaryOf(const FlightRecord& record, const SummaryContext& conte
       {"battery_used_percent", record.battery_used_percent},
       {"ate_rmse_m", finiteOrNull(error.ate_rmse_m)},
       {"drift_percent", finiteOrNull(error.drift_percent)},
+      {"unaligned_error_m",
+       {{"max", finiteOrNull(error.unaligned_max_error_m)},
+        {"final", finiteOrNull(error.unaligned_final_error_m)}}},
+      {"airborne_at_s",
+       record.airborne_at_s >= 0.0 ? nlohmann::json(record.airborne_at_s) : nlohmann::json(nullptr)},
       {"pilot_command_following",
        {{"samples", following.samples},
         {"median_speed_ratio", finiteOrNull(following.median_speed_ratio)},
@@ -141,11 +155,19 @@ nlohmann::json summaryOf(const FlightRecord& record, const SummaryContext& conte
   if (context.stack) {
     const auto& f = context.stack->fallbacks();
     const double tick_s = 1.0 / context.stack->config().settings.mpc_rate_hz;
+    nlohmann::json ground_wait = nlohmann::json::object();
     for (std::size_t c = 1; c < nav::kFallbackCauseCount; ++c) {
       const char* name = nav::toString(static_cast<nav::FallbackCause>(c));
       fallbacks[name] = f.episodes[c];
       fallback_time[name] = static_cast<double>(f.ticks[c]) * tick_s;
+      if (f.ground_wait_ticks[c] > 0)
+        ground_wait[name] = static_cast<double>(f.ground_wait_ticks[c]) * tick_s;
     }
+    j["ground_wait_s"] = ground_wait;
+    const nav::NavigationStack& stack = *context.stack;
+    j["takeoff"] = {
+        {"start_s", stack.takeoffStart() >= 0 ? nlohmann::json(toSeconds(stack.takeoffStart())) : nullptr},
+        {"end_s", stack.takeoffEnd() >= 0 ? nlohmann::json(toSeconds(stack.takeoffEnd())) : nullptr}};
     j["planning_failures"] = f.planning_failures;
     const auto& t = context.stack->timings();
     j["compute_ms"] = {{"lio_imu", timingJson(t.lio_imu)},

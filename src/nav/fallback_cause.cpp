@@ -30,6 +30,8 @@ const char* toString(FallbackCause cause) {
       return "lio_degenerate";
     case FallbackCause::LioNotReady:
       return "lio_not_ready";
+    case FallbackCause::TakeoffBlocked:
+      return "takeoff_blocked";
     case FallbackCause::Count:
       break;
   }

@@ -8,6 +8,17 @@ const char* toString(Localization localization) {
   return localization == Localization::Lio ? "lio" : "external";
 }
 
+TakeoffSettings TakeoffSettings::fromYaml(const ConfigNode& node) {
+  TakeoffSettings t;
+  node.read("on_ground", t.on_ground);
+  node.read("stick", t.stick, Range{0.0, 1.0, true, false});
+  node.read("height_m", t.climb.height_m, Range::closed(0.3, 10.0));
+  node.read("speed_mps", t.climb.speed_mps, Range{0.0, 2.0, true, false});
+  node.read("half_width_m", t.climb.half_width_m, Range::closed(0.05, 2.0));
+  node.read("clearance_m", t.climb.clearance_m, Range::closed(0.0, 2.0));
+  return t;
+}
+
 NavSettings NavSettings::fromYaml(const ConfigNode& node) {
   NavSettings s;
   node.read("path_rate_hz", s.path_rate_hz, Range::closed(1.0, 100.0));
@@ -18,6 +29,7 @@ NavSettings NavSettings::fromYaml(const ConfigNode& node) {
   std::string localization = toString(s.localization);
   node.read("localization", localization, {"lio", "external"});
   s.localization = localization == "lio" ? Localization::Lio : Localization::External;
+  if (auto takeoff = node.optionalChild("takeoff")) s.takeoff = TakeoffSettings::fromYaml(*takeoff);
   return s;
 }
 

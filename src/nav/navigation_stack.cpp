@@ -20,7 +20,23 @@ std::shared_ptr<const msgs::BeamPattern> required(std::shared_ptr<const msgs::Be
   return pattern;
 }
 
+// A take-off ends at its hover point once the drone is this close to it and this slow.
+constexpr double kTakeoffArrival = 0.1;      // m
+constexpr double kTakeoffSettleSpeed = 0.2;  // m/s
+
 }  // namespace
+
+const char* toString(FlightPhase phase) {
+  switch (phase) {
+    case FlightPhase::OnGround:
+      return "on_ground";
+    case FlightPhase::TakingOff:
+      return "taking_off";
+    case FlightPhase::Flying:
+      return "flying";
+  }
+  return "unknown";
+}
 
 NavigationStack::NavigationStack(const NavConfig& config, std::shared_ptr<const msgs::BeamPattern> pattern)
     : config_(config),
@@ -29,6 +45,7 @@ NavigationStack::NavigationStack(const NavConfig& config, std::shared_ptr<const 
       map_(std::make_unique<mapping::OccupancyMap>(config.map)),
       frontend_(config.planner),
       controller_(std::make_unique<control::MpcController>(config.controller)),
+      phase_(config.settings.takeoff.on_ground ? FlightPhase::OnGround : FlightPhase::Flying),
       path_period_(periodOf(config.settings.path_rate_hz)),
       mpc_period_(periodOf(config.settings.mpc_rate_hz)) {}
 
@@ -122,8 +139,46 @@ void NavigationStack::runFrontend(TimeNs now) {
   plan_cause_ = cause;
 }
 
-const control::Command& NavigationStack::runBackend(TimeNs now, FallbackCause cause) {
+bool NavigationStack::takeoffRequested(TimeNs now) const {
+  return joystick_ && toSeconds(now - joystick_->stamp) <= config_.settings.joystick_timeout_s &&
+         joystick_->mode == msgs::FlightMode::Assisted && joystick_->up >= config_.settings.takeoff.stick;
+}
+
+const control::Command& NavigationStack::onGround(TimeNs now, FallbackCause& cause) {
+  // Standing, nothing is flown until every input is healthy and the pilot asks.
+  if (cause != FallbackCause::None || !takeoffRequested(now)) return controller_->idle(now);
+  if (planning::takeoffBlocked(*map_, odometry_->position, config_.settings.takeoff.climb)) {
+    cause = FallbackCause::TakeoffBlocked;
+    return controller_->idle(now);
+  }
+  phase_ = FlightPhase::TakingOff;
+  takeoff_from_ = odometry_->position;
+  takeoff_yaw_ = yawOf(odometry_->orientation);
+  takeoff_start_ = now;
+  return takingOff(now, cause);
+}
+
+const control::Command& NavigationStack::takingOff(TimeNs now, FallbackCause cause) {
+  if (cause != FallbackCause::None)
+    return controller_->brake(*odometry_, controller_->lastValidCorridor(), now);
+  const auto& climb = config_.settings.takeoff.climb;
+  takeoff_plan_ = planning::planTakeoff(takeoff_from_, odometry_->position, takeoff_yaw_, climb, now);
+  const control::Command& command =
+      controller_->track(*odometry_, takeoff_plan_.path, takeoff_plan_.corridor, now);
+  if ((odometry_->position - takeoff_plan_.path.goal).norm() < kTakeoffArrival &&
+      odometry_->velocity.norm() < kTakeoffSettleSpeed) {
+    phase_ = FlightPhase::Flying;
+    takeoff_end_ = now;
+    next_path_tick_ = now;  // the frontend plans the assisted flight from the next tick on
+  }
+  return command;
+}
+
+const control::Command& NavigationStack::runBackend(TimeNs now, FallbackCause& cause) {
+  if (phase_ == FlightPhase::OnGround) return onGround(now, cause);
   if (!odometry_) return controller_->hoverWithoutEstimate(now);
+  if (phase_ == FlightPhase::TakingOff) return takingOff(now, cause);
+  if (cause == FallbackCause::None) cause = plan_cause_;
   if (cause != FallbackCause::None)
     return controller_->brake(*odometry_, controller_->lastValidCorridor(), now);
   return controller_->track(*odometry_, plan_.path.path, plan_.corridor.corridor, now);
@@ -131,13 +186,17 @@ const control::Command& NavigationStack::runBackend(TimeNs now, FallbackCause ca
 
 void NavigationStack::countCause(FallbackCause cause) {
   const auto i = static_cast<std::size_t>(cause);
+  if (phase_ == FlightPhase::OnGround) {
+    ++fallbacks_.ground_wait_ticks[i];
+    return;
+  }
   ++fallbacks_.ticks[i];
   if (cause != last_cause_ && cause != FallbackCause::None) ++fallbacks_.episodes[i];
   last_cause_ = cause;
 }
 
 std::optional<NavCommand> NavigationStack::tick(TimeNs now) {
-  if (now >= next_path_tick_) {
+  if (phase_ == FlightPhase::Flying && now >= next_path_tick_) {
     runFrontend(now);
     next_path_tick_ = nextTick(next_path_tick_, path_period_, now);
   }
@@ -148,14 +207,13 @@ std::optional<NavCommand> NavigationStack::tick(TimeNs now) {
   // Failures detected now (e.g. the joystick just went silent) win over an older plan; a fault
   // the controller finds in what it was given (invalid odometry, an infeasible QP) wins over both.
   FallbackCause cause = inputFailure(now);
-  if (cause == FallbackCause::None) cause = plan_cause_;
   const control::Command& command = runBackend(now, cause);
   if (command.fault != control::ControlFault::None) cause = causeOf(command.fault);
   timings_.mpc.add(watch.elapsedMs());
   last_command_ = &command;
   ++fallbacks_.mpc_ticks;
   countCause(cause);
-  return NavCommand{command.output, command.mode, cause};
+  return NavCommand{command.output, command.mode, cause, phase_};
 }
 
 }  // namespace slopenav::nav

@@ -1,5 +1,7 @@
 #include "slopenav/sim/simulator.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 namespace slopenav::sim {
@@ -58,7 +60,26 @@ Simulator::Simulator(const Scenario& scenario, const SimulatorConfig& config, st
       pilot_(scenario.pilot, Rng(seed).fork(kPilotStream).next(), 0),
       faults_(scenario.faults, Rng(seed).fork(kFaultStream).next()),
       contact_period_(periodOf(config.settings.contact_check_rate_hz)) {
-  command_.throttle = config.vehicle.vehicle.quadrotor.hoverThrottle();
+  const auto& body = config.vehicle.vehicle.quadrotor;
+  if (scenario.world.start_on_ground) {
+    // Standing on whatever is below the start (terrain, or a box as a pad), motors stopped.
+    constexpr double kGroundSearch = 100.0;  // m
+    const Vec3& start = scenario.world.start_position;
+    const std::optional<GroundBelow> ground = groundBelow(start, kGroundSearch);
+    if (!ground) {
+      throw ConfigError(
+          fmt::format("scenario '{}': nothing to stand on within {:g} m below the start [{}, {}, {}]",
+                      scenario.name, kGroundSearch, start.x(), start.y(), start.z()));
+    }
+    quadrotor_.reset(
+        vehicle::QuadrotorState::standing(body, start.head<2>(), ground->height, scenario.world.start_yaw),
+        0);
+    quadrotor_.land(ground->height);
+    command_.throttle = 0.0;
+  } else {
+    command_.throttle = body.hoverThrottle();
+    airborne_ = true;
+  }
   frame_poses_.reserve(static_cast<std::size_t>(lidar_->framePeriod() / quadrotor_.period()) + 2);
   actor_positions_.reserve(world_.actors.size());
   frame_poses_.push_back({now(), quadrotor_.pose()});
@@ -82,7 +103,7 @@ void Simulator::step() {
     for (const world::Actor& actor : world_.actors)
       actor_positions_.push_back(world::shapeAt(actor, t).bound_center);
     const vehicle::PilotObservation seen{state.position, state.velocity, yawOf(state.orientation),
-                                         actor_positions_};
+                                         actor_positions_, quadrotor_.landed()};
     if (auto joystick = pilot_.update(t, seen)) {
       last_joystick_ = *joystick;
       if (faults_.applyToJoystick(*joystick, t)) outputs_.joystick = *joystick;
@@ -116,8 +137,40 @@ void Simulator::captureLidarFrame() {
   if (frame_poses_.size() > 2) frame_poses_.erase(frame_poses_.begin(), frame_poses_.end() - 2);
 }
 
+std::optional<Simulator::GroundBelow> Simulator::groundBelow(const Vec3& p, double reach) const {
+  world::RayQuery ray;
+  ray.origin = p;
+  ray.direction = -Vec3::UnitZ();
+  ray.max_range = reach;
+  ray.opaque_partial_occluders = true;
+  const std::optional<world::RayHit> hit = scene_->intersect(ray, now());
+  if (!hit) return std::nullopt;
+  return GroundBelow{p.z() - hit->distance, hit->kind, hit->object_id};
+}
+
+void Simulator::checkGround() {
+  if (quadrotor_.landed()) return;
+  const auto& body = config_.vehicle.vehicle.quadrotor;
+  const Vec3& p = quadrotor_.state().position;
+  const double gear = body.landing_gear_height_m;
+  if (!airborne_) {
+    const std::optional<GroundBelow> ground = groundBelow(p, gear + body.size() + 0.5);
+    airborne_ = !ground || p.z() - gear - ground->height >= body.size();
+  }
+  // The feet touching down: it stands there (a contact once it has taken off, since nothing in
+  // the stack lands on purpose).
+  const std::optional<GroundBelow> ground = groundBelow(p, gear + 0.05);
+  if (!ground || p.z() - gear > ground->height) return;
+  if (airborne_) {
+    contacts_.push_back({now(), p, Vec3(p.x(), p.y(), ground->height), ground->kind, ground->object_id});
+    if (config_.settings.stop_on_collision) finished_ = true;
+  }
+  quadrotor_.land(ground->height);
+}
+
 void Simulator::checkContacts() {
   const TimeNs t = now();
+  checkGround();
   next_contact_check_ = t + contact_period_;
   const auto& body = config_.vehicle.vehicle.quadrotor;
   body.bodySpheres(quadrotor_.pose(), body_spheres_);

@@ -132,7 +132,10 @@ std::optional<msgs::JoystickCommand> PilotEmulator::update(TimeNs t, const Pilot
   const auto segment = std::find_if(script_.segments.begin(), script_.segments.end(),
                                     [&](const PilotSegment& s) { return s.contains(elapsed); });
   Vec4 wanted;
-  if (segment == script_.segments.end()) {
+  if (seen.landed) {
+    activity_ = PilotActivity::TakingOff;
+    wanted = Vec4(0.0, 0.0, 1.0, 0.0);
+  } else if (segment == script_.segments.end()) {
     wanted = followRoute(seen, dt);
   } else if (segment->pushes()) {
     activity_ = PilotActivity::Pushing;

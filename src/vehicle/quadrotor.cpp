@@ -14,6 +14,14 @@ QuadrotorState QuadrotorState::hovering(const QuadrotorParams& params, const Vec
   return s;
 }
 
+QuadrotorState QuadrotorState::standing(const QuadrotorParams& params, const Vec2& xy, double ground_height,
+                                        double yaw) {
+  QuadrotorState s;
+  s.position = Vec3(xy.x(), xy.y(), ground_height + params.landing_gear_height_m);
+  s.orientation = yawRotation(yaw);
+  return s;
+}
+
 struct Quadrotor::Derivative {
   Vec3 velocity;
   Vec3 acceleration;
@@ -44,6 +52,7 @@ void Quadrotor::reset(const QuadrotorState& state, TimeNs time) {
   state_ = state;
   state_.orientation.normalize();
   time_ = time;
+  landed_ = false;
   // Accelerations for motors holding their present thrust, so motion() is meaningful at once.
   MotorArray holding{};
   for (int i = 0; i < kMotorCount; ++i) holding[i] = state_.motor_thrust[i] / max_motor_thrust_;
@@ -108,6 +117,10 @@ void Quadrotor::step(const MotorArray& motor_commands, const Vec3& wind_velocity
     throw std::invalid_argument("Quadrotor::step: non-finite wind or external force");
   }
 
+  if (landed_) {
+    stepLanded(u);
+    return;
+  }
   const double h = dt_s_;
   const Derivative k1 = derivative(state_, u, wind_velocity, external_force);
   const Derivative k2 = derivative(advanced(state_, k1, 0.5 * h), u, wind_velocity, external_force);
@@ -132,6 +145,29 @@ void Quadrotor::step(const MotorArray& motor_commands, const Vec3& wind_velocity
   const Derivative end = derivative(state_, u, wind_velocity, external_force);
   linear_acceleration_ = end.acceleration;
   angular_acceleration_ = end.angular_acceleration;
+}
+
+void Quadrotor::land(double ground_height) {
+  const MotorArray thrust = state_.motor_thrust;
+  state_ =
+      QuadrotorState::standing(params_, state_.position.head<2>(), ground_height, yawOf(state_.orientation));
+  state_.motor_thrust = thrust;
+  linear_acceleration_.setZero();
+  angular_acceleration_.setZero();
+  landed_ = true;
+}
+
+void Quadrotor::stepLanded(const MotorArray& u) {
+  // The motors' first-order lag, exact over the period; the gear holds the frame still.
+  const double decay = std::exp(-dt_s_ / params_.motor_time_constant_s);
+  double total = 0.0;
+  for (int i = 0; i < kMotorCount; ++i) {
+    const double target = u[i] * max_motor_thrust_;
+    state_.motor_thrust[i] = target + (state_.motor_thrust[i] - target) * decay;
+    total += state_.motor_thrust[i];
+  }
+  time_ += period_;
+  if (total > params_.mass_kg * kGravity) landed_ = false;  // lifts off from the next step
 }
 
 RigidBodyMotion Quadrotor::motion() const {

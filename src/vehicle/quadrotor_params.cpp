@@ -21,6 +21,7 @@ QuadrotorParams QuadrotorParams::fromYaml(const ConfigNode& node) {
   node.read("guard_sphere_radius_m", p.guard_sphere_radius_m, Range{0.0, 1.0, true, false});
   node.read("core_sphere_radius_m", p.core_sphere_radius_m, Range{0.0, 2.0, true, false});
   node.read("integration_rate_hz", p.integration_rate_hz, Range::closed(500.0, 20000.0));
+  node.read("landing_gear_height_m", p.landing_gear_height_m, Range{0.0, 2.0, true, false});
 
   // Consistency of the geometry: what a typo would break without any single value being wrong.
   const double motor_spacing = std::sqrt(2.0) * p.arm_length_m;  // adjacent motors of the X
@@ -33,6 +34,14 @@ QuadrotorParams QuadrotorParams::fromYaml(const ConfigNode& node) {
     node.fail("guard_sphere_radius_m",
               fmt::format("must cover the propeller disc (radius {:.4f} m), got {:g}",
                           0.5 * p.propeller_diameter_m, p.guard_sphere_radius_m));
+  }
+  const double lowest_sphere = std::max(p.core_sphere_radius_m, p.guard_sphere_radius_m - p.rotor_height_m);
+  if (p.landing_gear_height_m <= lowest_sphere) {
+    node.fail(
+        "landing_gear_height_m",
+        fmt::format("the feet must reach below the collision spheres (their lowest point is {:.3f} m below "
+                    "the centre of mass), got {:g}",
+                    lowest_sphere, p.landing_gear_height_m));
   }
   const Vec3& I = p.inertia_kgm2;
   if (I.x() + I.y() < I.z() || I.y() + I.z() < I.x() || I.z() + I.x() < I.y()) {

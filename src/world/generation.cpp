@@ -7,7 +7,15 @@
 
 namespace slopenav::world::detail {
 
-RouteClearance::RouteClearance(const std::vector<Vec3>& route) {
+RouteClearance::RouteClearance(const std::vector<Vec3>& route, const std::optional<Vec3>& takeoff_point) {
+  // The take-off column reaches far below any terrain, so that it meets the ground wherever it is.
+  constexpr double kColumnDepth = 1000.0;
+  if (takeoff_point) {
+    Leg column{*takeoff_point - Vec3(0.0, 0.0, kColumnDepth), *takeoff_point, {}};
+    column.box.add(column.a);
+    column.box.add(column.b);
+    legs_.push_back(column);
+  }
   for (std::size_t i = 0; i + 1 < route.size(); ++i) {
     Leg leg{route[i], route[i + 1], {}};
     leg.box.add(leg.a);

@@ -1,6 +1,7 @@
 #pragma once
 // Internal building blocks of the world generator.
 
+#include <optional>
 #include <vector>
 
 #include "slopenav/common/rng.hpp"
@@ -14,7 +15,8 @@ namespace slopenav::world::detail {
 /// geometry costs almost nothing.
 class RouteClearance {
  public:
-  explicit RouteClearance(const std::vector<Vec3>& route);
+  /// The route's legs, and the vertical column below the take-off point when there is one.
+  RouteClearance(const std::vector<Vec3>& route, const std::optional<Vec3>& takeoff_point);
   /// Distance from the segment [a, b] to the route; any value >= limit means "at least limit".
   double distance(const Vec3& a, const Vec3& b, double limit) const;
   double distance(const Vec3& p, double limit) const { return distance(p, p, limit); }

@@ -16,10 +16,12 @@ ScenarioWorldSpec readScenarioWorld(const ConfigNode& root) {
   start.require("position");
   start.read("position", s.start_position, Range::closed(-1e4, 1e4));
   start.readDegrees("yaw_deg", s.start_yaw, Range::closed(-360.0, 360.0));
+  start.read("on_ground", s.start_on_ground);
   const ConfigNode world = root.child("world");
   s.world = WorldSpec::fromYaml(world);
   const std::vector<ConfigNode> actors = root.childList("actors");
   s.actors = actorsFromYaml(actors);
+  if (s.start_on_ground) s.world.takeoff_point = s.start_position;
   s.world.route.push_back(s.start_position);
   if (auto pilot = root.optionalChild("pilot")) {
     for (const ConfigNode& w : pilot->childList("waypoints")) {

@@ -39,7 +39,7 @@ World generateWorld(const WorldSpec& spec, std::uint64_t seed) {
   World world;
   const TerrainField terrain(spec.terrain, seed);
   world.meshes.push_back(terrain.mesh());
-  const detail::RouteClearance route(spec.route);
+  const detail::RouteClearance route(spec.route, spec.takeoff_point);
   const detail::KeepOut keep_out = keepOutOf(spec, terrain);
   const detail::GenerationContext ctx{spec, terrain, route, keep_out, world};
   for (const auto& b : spec.barriers) detail::addBarrier(ctx, b);

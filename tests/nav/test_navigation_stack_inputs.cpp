@@ -52,9 +52,10 @@ TEST(NavigationStackInputs, ItsOwnLioSkipsExternalOdometryAndFramesWithACount) {
   EXPECT_FALSE(stack.odometry());
   EXPECT_EQ(stack.skippedInputs().odometry, 1u);
   EXPECT_EQ(stack.skippedInputs().registered_frames, 1u);
-  // Without any estimate it levels and hovers, saying why.
+  // Without any estimate, standing on the ground, it idles the motors and says why.
   const auto command = stack.tick(fromSeconds(1.0));
   ASSERT_TRUE(command);
   EXPECT_EQ(command->cause, nav::FallbackCause::LioNotReady);
-  EXPECT_EQ(command->mode, control::CommandMode::LevelHover);
+  EXPECT_EQ(command->mode, control::CommandMode::OnGround);
+  EXPECT_EQ(command->phase, nav::FlightPhase::OnGround);
 }

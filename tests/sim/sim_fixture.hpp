@@ -17,13 +17,13 @@ inline Scenario scenarioFromText(const std::string& name, const std::string& yam
   return Scenario::load(file);
 }
 
-/// Flat ground, one 2 cm wire rope across x = 3 m at 1.5 m height, the drone hovering at the
-/// origin 1.5 m up, a pilot that does nothing.
+/// Flat ground, one 2 cm wire rope across x = 3 m at 1.5 m height, the drone spawned hovering at
+/// the origin 1.5 m up, a pilot that does nothing.
 inline const char* kRopeScenario = R"(
 description: "test: a rope ahead"
 seed: 5
 duration_s: 10
-start: {position: [0, 0, 1.5], yaw_deg: 0}
+start: {position: [0, 0, 1.5], yaw_deg: 0, on_ground: false}
 world:
   terrain: {min_xy: [-10, -10], max_xy: [10, 10], inclination_deg: 0, roughness_m: 0.0, cell_m: 1.0}
   ropes:

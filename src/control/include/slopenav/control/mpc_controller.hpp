@@ -56,6 +56,7 @@ enum class CommandMode : std::uint8_t {
   BrakeInCorridor,   ///< the MPC stopping at the braking point inside a corridor
   BrakeJerkLimited,  ///< the jerk-limited feedback brake, BrakeLaw (no usable corridor or QP)
   LevelHover,        ///< no usable state estimate: level the attitude, hover throttle
+  OnGround,          ///< standing on the ground: motors at idle, no rates
 };
 const char* toString(CommandMode mode);
 
@@ -118,6 +119,8 @@ class MpcController {
   /// There is no state estimate at all (the estimator is still initialising): hover throttle and
   /// zero body rates, the autopilot's rate loop holding the attitude.
   const Command& hoverWithoutEstimate(TimeNs now);
+  /// Standing on the ground: idle throttle (throttle_min), zero body rates.
+  const Command& idle(TimeNs now);
 
   /// The last corridor a tracking solve succeeded in, or null.
   const msgs::Corridor* lastValidCorridor() const {

@@ -35,6 +35,9 @@ struct FlightRecord {
   std::vector<StampedPose> estimated_trajectory;  ///< the assistant's odometry, when it has one
   std::vector<StampedPose> truth_at_estimates;    ///< the truth at each estimate's stamp (for the ATE)
   std::vector<sim::Contact> contacts;
+  /// When the drone had first risen its own size above the ground (0 for a start in the air;
+  /// -1 if it never took off). The clearances below count from then.
+  double airborne_at_s = -1.0;
   double min_clearance = std::numeric_limits<double>::infinity();  ///< over every contact check
   double min_centre_distance = std::numeric_limits<double>::infinity();
   double trajectory_length = 0.0;

@@ -14,6 +14,11 @@ struct TrajectoryError {
   double ate_rmse_m = std::numeric_limits<double>::quiet_NaN();  ///< after SE(3) alignment
   /// Error at the end of the flight after aligning on its first tenth, per metre flown.
   double drift_percent = std::numeric_limits<double>::quiet_NaN();
+  /// Without any fitted alignment: the estimate placed on the truth by its first pose's position
+  /// and heading only (what a user knows of the estimate's frame), so that a frame tilted at the
+  /// start or a wandering estimate shows in full. The largest and the last position error, m.
+  double unaligned_max_error_m = std::numeric_limits<double>::quiet_NaN();
+  double unaligned_final_error_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Rigid alignment (rotation + translation, Umeyama without scale) of `estimate` onto `truth`,

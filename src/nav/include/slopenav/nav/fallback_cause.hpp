@@ -25,6 +25,7 @@ enum class FallbackCause : std::uint8_t {
   StaleJoystick,    ///< no RC command for too long: the pilot's link is lost
   LioDegenerate,    ///< the LiDAR-inertial odometry reports a degenerate view
   LioNotReady,      ///< the odometry is still initialising
+  TakeoffBlocked,   ///< the pilot asks for the take-off, but the map knows an obstacle above
   Count,            ///< not a cause: the number of causes above
 };
 inline constexpr std::size_t kFallbackCauseCount = static_cast<std::size_t>(FallbackCause::Count);

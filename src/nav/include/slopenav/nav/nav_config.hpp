@@ -11,6 +11,7 @@
 #include "slopenav/lio/lio_config.hpp"
 #include "slopenav/mapping/map_config.hpp"
 #include "slopenav/planning/planner_config.hpp"
+#include "slopenav/planning/takeoff.hpp"
 
 namespace slopenav::nav {
 
@@ -21,6 +22,17 @@ enum class Localization : std::uint8_t {
 };
 const char* toString(Localization localization);
 
+/// How the flight begins. A drone is armed standing on the ground; the stack idles its motors
+/// until its odometry is initialised (on the ground, where the IMU is truly static) and the pilot
+/// pushes the up stick, then climbs straight up and hands over to the assisted flight.
+struct TakeoffSettings {
+  bool on_ground = true;  ///< false: the stack starts in flight (for tests that spawn it hovering)
+  double stick = 0.5;     ///< up stick that asks for the take-off
+  planning::TakeoffParams climb;
+
+  static TakeoffSettings fromYaml(const ConfigNode& node);
+};
+
 struct NavSettings {
   double path_rate_hz = 10.0;       ///< reference path and corridor (the paper's 10 Hz)
   double mpc_rate_hz = 100.0;       ///< MPC and command (the paper's 100 Hz)
@@ -29,6 +41,7 @@ struct NavSettings {
   /// Consecutive degenerate LIO updates before braking (one odd frame is not a failure).
   int degenerate_updates_to_brake = 3;
   Localization localization = Localization::Lio;
+  TakeoffSettings takeoff;
 
   static NavSettings fromYaml(const ConfigNode& node);
 };

@@ -16,6 +16,10 @@
 // frames come from outside, through onOdometry() and onRegisteredFrame() (another estimator on
 // the drone, or the simulator's truth when a flight isolates faults).
 //
+// A flight begins on the ground (takeoff.on_ground): the motors idle until the odometry is
+// initialised and the pilot pushes the up stick, then the stack climbs straight up in a column
+// (planning/takeoff.hpp) and, at the take-off height, starts the assisted flight.
+//
 // Failures brake and hold, inside the last valid corridor when there is one: invalid or lost
 // joystick, stale map (LiDAR dropout), stale odometry (IMU gap), LIO not ready or degenerate,
 // no path or no corridor, an infeasible or unsolved QP. Each is counted by cause, as episodes
@@ -47,11 +51,19 @@
 
 namespace slopenav::nav {
 
+enum class FlightPhase : std::uint8_t {
+  OnGround,   ///< standing, motors idle, waiting for the odometry and the pilot's take-off
+  TakingOff,  ///< climbing in the take-off column
+  Flying,     ///< the assisted flight
+};
+const char* toString(FlightPhase phase);
+
 /// The command of one MPC tick.
 struct NavCommand {
   msgs::BodyRateThrust command;
   control::CommandMode mode = control::CommandMode::LevelHover;
   FallbackCause cause = FallbackCause::None;
+  FlightPhase phase = FlightPhase::Flying;
 };
 
 /// Compute time of each module, milliseconds, in bounded memory (see StreamingSummary).
@@ -63,9 +75,12 @@ struct NavTimings {
   StreamingSummary mpc;       ///< MPC + flatness
 };
 
+/// Fallbacks from the take-off on (standing on the ground, why the stack has not taken off yet is
+/// counted apart, in ground_wait_ticks: the odometry initialising, the pilot not asking, ...).
 struct FallbackStats {
   std::array<std::uint64_t, kFallbackCauseCount> episodes{};
   std::array<std::uint64_t, kFallbackCauseCount> ticks{};
+  std::array<std::uint64_t, kFallbackCauseCount> ground_wait_ticks{};
   std::uint64_t mpc_ticks = 0;
   /// Frontend runs whose plan failed (the corridor_failure fallback), by the stage that failed
   /// and its status, e.g. "corridor: seed_too_close_to_obstacle", "path: start_escape_failed".
@@ -101,6 +116,10 @@ class NavigationStack {
   std::optional<NavCommand> tick(TimeNs now);
 
   const NavConfig& config() const { return config_; }
+  FlightPhase phase() const { return phase_; }
+  /// When the take-off began and when it ended (the assisted flight began); -1 until then.
+  TimeNs takeoffStart() const { return takeoff_start_; }
+  TimeNs takeoffEnd() const { return takeoff_end_; }
   const mapping::OccupancyMap& map() const { return *map_; }
   const lio::LidarInertialOdometry& lio() const { return *lio_; }
   /// The latest odometry the stack flies with.
@@ -123,7 +142,10 @@ class NavigationStack {
   bool ownLio() const { return config_.settings.localization == Localization::Lio; }
   void insertIntoMap(msgs::RegisteredFrame frame);
   void runFrontend(TimeNs now);
-  const control::Command& runBackend(TimeNs now, FallbackCause cause);
+  const control::Command& runBackend(TimeNs now, FallbackCause& cause);
+  const control::Command& onGround(TimeNs now, FallbackCause& cause);
+  const control::Command& takingOff(TimeNs now, FallbackCause cause);
+  bool takeoffRequested(TimeNs now) const;
   FallbackCause inputFailure(TimeNs now) const;
   void countCause(FallbackCause cause);
 
@@ -143,6 +165,13 @@ class NavigationStack {
   int degenerate_streak_ = 0;
   std::size_t seen_degenerate_updates_ = 0;
   std::size_t seen_updates_ = 0;
+
+  FlightPhase phase_ = FlightPhase::Flying;
+  Vec3 takeoff_from_ = Vec3::Zero();  ///< where the drone stood when the take-off began
+  double takeoff_yaw_ = 0.0;
+  TimeNs takeoff_start_ = -1;
+  TimeNs takeoff_end_ = -1;
+  planning::TakeoffPlan takeoff_plan_;
 
   std::optional<msgs::RegisteredFrame> registered_out_;
   mapping::FrameStats map_stats_;

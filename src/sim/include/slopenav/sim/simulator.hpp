@@ -99,6 +99,11 @@ class Simulator {
   void step();
   /// Stopped by a collision (when configured so) or by an empty battery.
   bool finished() const { return finished_; }
+  /// The drone has taken off: it rose once at least its own size above the ground below it
+  /// (true from the start when it starts hovering). The evaluator's clearances count from then.
+  bool airborne() const { return airborne_; }
+  /// It stands on the ground (at the start, before it took off, or after a touchdown).
+  bool landed() const { return quadrotor_.landed(); }
 
   /// The sensor outputs produced since the last call (at most one of each per step).
   SensorOutputs takeOutputs() { return std::exchange(outputs_, SensorOutputs{}); }
@@ -126,6 +131,14 @@ class Simulator {
  private:
   void captureLidarFrame();
   void checkContacts();
+  void checkGround();
+  struct GroundBelow {
+    double height = 0.0;
+    world::ObjectKind kind = world::ObjectKind::Terrain;
+    std::uint32_t object_id = 0;
+  };
+  /// The first surface straight below `p` within `reach` (foliage and nets solid).
+  std::optional<GroundBelow> groundBelow(const Vec3& p, double reach) const;
 
   Scenario scenario_;
   SimulatorConfig config_;
@@ -155,6 +168,7 @@ class Simulator {
   std::vector<Contact> contacts_;
   bool in_contact_ = false;
   bool finished_ = false;
+  bool airborne_ = false;
 
   SensorOutputs outputs_;
 };

@@ -38,9 +38,11 @@ struct PilotObservation {
   /// Where each of the scenario's actors is now (world, m; the centre of its bounding box), in
   /// the order of its `actors:`. Only a push toward an actor reads it.
   std::span<const Vec3> actors;
+  /// The drone stands on the ground: the pilot takes off (full up stick) before anything else.
+  bool landed = false;
 };
 
-enum class PilotActivity : std::uint8_t { Cruising, Holding, Segment, Pushing, Finished };
+enum class PilotActivity : std::uint8_t { TakingOff, Cruising, Holding, Segment, Pushing, Finished };
 
 class PilotEmulator {
  public:

@@ -7,6 +7,10 @@
 // relative to the wind) and acts at the centre of mass. An external world-frame force (e.g. a
 // contact) can be added. The inputs are held constant over a step.
 //
+// Standing on the ground (land()) the vehicle is held by its landing gear: level at its heading,
+// at rest, its feet on the given ground height, only its motors spinning. It lifts off at the
+// first step whose collective thrust exceeds its weight.
+//
 // No clock is read: step() advances the vehicle's own time by one integration period.
 
 #include "slopenav/common/pose.hpp"
@@ -25,6 +29,10 @@ struct QuadrotorState {
 
   /// At rest in the air at `position` with heading `yaw`, motors at hover thrust.
   static QuadrotorState hovering(const QuadrotorParams& params, const Vec3& position, double yaw);
+  /// Standing on its landing gear on ground at `ground_height` below (x, y), heading `yaw`,
+  /// motors stopped.
+  static QuadrotorState standing(const QuadrotorParams& params, const Vec2& xy, double ground_height,
+                                 double yaw);
 };
 
 /// The truth an inertial sensor on the body sees at one instant.
@@ -66,10 +74,18 @@ class Quadrotor {
   /// Replaces the state (e.g. to restart a flight); accelerations are recomputed for zero input.
   void reset(const QuadrotorState& state, TimeNs time);
 
+  /// Sets the vehicle down on its landing gear on ground at `ground_height` (see above): the
+  /// motors keep their thrust, everything else comes to rest.
+  void land(double ground_height);
+  /// Standing on the ground (until the thrust lifts it).
+  bool landed() const { return landed_; }
+
  private:
   struct Derivative;
   Derivative derivative(const QuadrotorState& s, const MotorArray& commands, const Vec3& wind,
                         const Vec3& external_force) const;
+  /// One period standing on the ground: only the motors respond, until they lift the weight.
+  void stepLanded(const MotorArray& motor_commands);
 
   QuadrotorParams params_;
   TimeNs period_;
@@ -83,6 +99,7 @@ class Quadrotor {
   TimeNs time_;
   Vec3 linear_acceleration_ = Vec3::Zero();
   Vec3 angular_acceleration_ = Vec3::Zero();
+  bool landed_ = false;
 };
 
 }  // namespace slopenav::vehicle

@@ -47,6 +47,9 @@ struct QuadrotorParams {
   double guard_sphere_radius_m = 0.098;
   /// Radius of the collision sphere around the central body (computer, battery, LiDAR).
   double core_sphere_radius_m = 0.13;
+  /// Centre of mass to the feet of the landing gear: where the drone stands on the ground. Below
+  /// every collision sphere, so that standing is not a contact.
+  double landing_gear_height_m = 0.16;
   /// Rate of the RK4 integration (>= 500 Hz).
   double integration_rate_hz = 1000.0;
 

@@ -20,8 +20,12 @@ struct ScenarioWorldSpec {
   std::uint64_t seed = 1;
   WorldSpec world;  ///< world.route = start position followed by the pilot's waypoints
   std::vector<Actor> actors;
+  /// Where the pilot takes off to (with start_on_ground) or where the drone hovers at the start.
   Vec3 start_position = Vec3::Zero();
   double start_yaw = 0.0;
+  /// The drone stands on the ground (or whatever surface is) below start_position, and takes
+  /// off; false spawns it hovering there (for tests of other things than the start).
+  bool start_on_ground = true;
 };
 
 ScenarioWorldSpec readScenarioWorld(const ConfigNode& scenario_root);

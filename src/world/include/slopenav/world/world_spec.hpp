@@ -3,6 +3,7 @@
 // degrees in YAML and radians here; lengths in metres. Every element has sane defaults, so a
 // scenario only writes what differs.
 
+#include <optional>
 #include <vector>
 
 #include "slopenav/common/config.hpp"
@@ -156,6 +157,9 @@ struct WorldSpec {
   /// The inspection route (a polyline) the generator keeps clear. Not a key of `world:`: the
   /// scenario's pilot waypoints are copied here by the scenario loader.
   std::vector<Vec3> route;
+  /// Where the drone takes off to from the ground below it, when it starts on the ground: the
+  /// vertical column below this point is kept clear like the route. Not a key of `world:` either.
+  std::optional<Vec3> takeoff_point;
 
   /// Reads a `world:` mapping. Unknown keys are left for the caller's finish().
   static WorldSpec fromYaml(const ConfigNode& node);
