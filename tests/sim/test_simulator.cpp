@@ -164,3 +164,46 @@ TEST(Simulator, ThePilotSeesTheActorsWhereTheyAreAtEachTick) {
   EXPECT_LT(left.front(), -0.7);  // toward the person on the right at the start...
   EXPECT_GT(left.back(), 0.7);    // ...and on the left once it has crossed
 }
+
+TEST(Simulator, ADroneStandingOnTheGroundTakesOffOnlyWhenItsThrustLiftsItAndATouchdownIsAContact) {
+  std::string yaml = fixture::kRopeScenario;
+  yaml.replace(yaml.find("on_ground: false"), std::string("on_ground: false").size(), "on_ground: true");
+  Simulator sim(fixture::scenarioFromText("sim_ground", yaml), config(), 1);
+  const auto& body = config().vehicle.vehicle.quadrotor;
+  // It stands on its gear on the flat ground (z = 0), level, and at idle it stays there: the IMU
+  // reads one g up and nothing else, and standing is not a contact.
+  ASSERT_TRUE(sim.landed());
+  EXPECT_FALSE(sim.airborne());
+  EXPECT_NEAR(sim.truthState().position.z(), body.landing_gear_height_m, 0.01);
+  msgs::BodyRateThrust idle;
+  idle.throttle = 0.05;
+  sim.setCommand(idle);
+  Vec3 specific_force = Vec3::Zero();
+  int samples = 0;
+  for (int i = 0; i < 1000; ++i) {
+    sim.step();
+    if (auto imu = sim.takeOutputs().imu) {
+      specific_force += imu->linear_acceleration;
+      ++samples;
+    }
+  }
+  EXPECT_TRUE(sim.landed());
+  EXPECT_NEAR(sim.truthState().position.z(), body.landing_gear_height_m, 0.01);
+  EXPECT_NEAR((specific_force / samples - Vec3(0, 0, kGravity)).norm(), 0.0, 0.1);
+  EXPECT_TRUE(sim.contacts().empty());
+  // More thrust than weight lifts it; once it has risen its own size it is airborne.
+  msgs::BodyRateThrust climb;
+  climb.throttle = 1.2 * body.hoverThrottle();
+  sim.setCommand(climb);
+  for (int i = 0; i < 3000 && !sim.airborne(); ++i) sim.step();
+  EXPECT_FALSE(sim.landed());
+  EXPECT_TRUE(sim.airborne());
+  // Motors cut: it falls back, and the touchdown is a contact with the ground.
+  msgs::BodyRateThrust cut;
+  cut.throttle = 0.0;
+  sim.setCommand(cut);
+  for (int i = 0; i < 3000 && !sim.landed(); ++i) sim.step();
+  EXPECT_TRUE(sim.landed());
+  ASSERT_EQ(sim.contacts().size(), 1u);
+  EXPECT_EQ(sim.contacts()[0].kind, world::ObjectKind::Terrain);
+}
