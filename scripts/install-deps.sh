@@ -9,6 +9,11 @@ packages=(
   libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
   liboctomap-dev libnanoflann-dev coinor-libipopt-dev
   chromium
+  # The ROS 1 adapter (slopenav_node, replay, the simulator over ROS) and its tests' rosmaster.
+  libroscpp-dev librosbag-storage-dev libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev
+  libnav-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev libros-rosgraph-msgs-dev
+  ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-nav-msgs ros-visualization-msgs ros-tf2-msgs
+  ros-rosgraph-msgs ros-actionlib-msgs python3-gencpp python3-genmsg python3-rosmaster
 )
 
 missing=()

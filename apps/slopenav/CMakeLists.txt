@@ -2,8 +2,14 @@ add_executable(slopenav main.cpp cmd_scenarios.cpp cmd_sim.cpp cmd_fly.cpp cmd_e
 target_link_libraries(slopenav PRIVATE slopenav::eval CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
 target_compile_definitions(slopenav PRIVATE SLOPENAV_CONFIG_DIR="${SLOPENAV_CONFIG_DIR}"
                                             SLOPENAV_WEB_DIR="${SLOPENAV_WEB_DIR}")
-target_link_libraries(slopenav PRIVATE slopenav::bench_map)
-target_link_libraries(slopenav PRIVATE slopenav::bench_sim)
-target_link_libraries(slopenav PRIVATE slopenav::bench_lio)
-target_link_libraries(slopenav PRIVATE slopenav::bench_plan)
+if(SLOPENAV_BUILD_BENCH)
+  target_link_libraries(slopenav PRIVATE slopenav::bench_map slopenav::bench_sim slopenav::bench_lio slopenav::bench_plan)
+  target_compile_definitions(slopenav PRIVATE SLOPENAV_WITH_BENCH=1)
+endif()
+if(SLOPENAV_BUILD_ROS)
+  # `replay --bag` and `sim --rosbag`.
+  target_sources(slopenav PRIVATE cmd_replay.cpp)
+  target_link_libraries(slopenav PRIVATE slopenav::ros_bag)
+  target_compile_definitions(slopenav PRIVATE SLOPENAV_WITH_ROS=1)
+endif()
 slopenav_target_defaults(slopenav)

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.hpp"
 #include "progress.hpp"
@@ -14,6 +15,10 @@
 #include "slopenav/sim/recording.hpp"
 #include "slopenav/sim/unassisted_flight.hpp"
 #include "slopenav/world/ply.hpp"
+
+#if SLOPENAV_WITH_ROS
+#include "slopenav/ros/bag_recorder.hpp"
+#endif
 
 namespace slopenav::app {
 
@@ -23,7 +28,8 @@ struct SimOptions {
   std::string scenario = "narrow";
   double duration_s = 0.0;  // 0: the scenario's own duration
   std::filesystem::path out = "out/sim";
-  std::int64_t seed = -1;  // -1: the scenario's seed
+  std::int64_t seed = -1;        // -1: the scenario's seed
+  std::filesystem::path rosbag;  // empty: no bag
 };
 
 void runSim(const SimOptions& o, const GlobalOptions& g) {
@@ -44,9 +50,17 @@ void runSim(const SimOptions& o, const GlobalOptions& g) {
   joystick << "stamp_ns,forward,left,up,yaw,mode,gain_level,gimbal_pitch\n";
   const TimeNs truth_period = periodOf(100.0);
   std::size_t frames = 0, imu_samples = 0;
+#if SLOPENAV_WITH_ROS
+  std::optional<ros::SimBagRecorder> bag;
+  if (!o.rosbag.empty())
+    bag.emplace(o.rosbag, ros::RosConfig::load(g.config_dir), config.vehicle.imu.output_in_g);
+#endif
   Progress progress(duration_s);
   sim::flyUnassisted(
       sim, fromSeconds(duration_s), 100.0, [&](const sim::Simulator& s, const sim::SensorOutputs& out) {
+#if SLOPENAV_WITH_ROS
+        if (bag) bag->record(s, out);
+#endif
         if (s.now() % truth_period == 0)
           truth.write(s.now(), {s.truthState().position, s.truthState().orientation});
         if (out.imu) {
@@ -101,6 +115,11 @@ void addSimCommand(CLI::App& app, const GlobalOptions& options) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the flight's random processes (default: the scenario's)");
+#if SLOPENAV_WITH_ROS
+  cmd->add_option(
+      "--rosbag", o->rosbag,
+      "also record the flight as a ROS bag with the real drone's topics and types (see docs/ros.md)");
+#endif
   cmd->callback([o, &options] { runSim(*o, options); });
 }
 

@@ -17,5 +17,7 @@ void addSimCommand(CLI::App& app, const GlobalOptions& options);
 void addFlyCommand(CLI::App& app, const GlobalOptions& options);
 void addExperimentsCommand(CLI::App& app, const GlobalOptions& options);
 void addCampaignCommand(CLI::App& app, const GlobalOptions& options);
+/// `replay --bag`: built with the ROS adapter only.
+void addReplayCommand(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace slopenav::app

@@ -6,10 +6,13 @@
 #include <cstdio>
 #include <exception>
 
+#if SLOPENAV_WITH_BENCH
 #include "bench_lio.hpp"
 #include "bench_map.hpp"
 #include "bench_plan.hpp"
 #include "bench_sim.hpp"
+#endif
+
 #include "commands.hpp"
 #include "slopenav/common/config.hpp"
 
@@ -32,6 +35,10 @@ int main(int argc, char** argv) {
   slopenav::app::addExperimentsCommand(app, options);
   slopenav::app::addCampaignCommand(app, options);
 
+#if SLOPENAV_WITH_ROS
+  slopenav::app::addReplayCommand(app, options);
+#endif
+#if SLOPENAV_WITH_BENCH
   CLI::App* bench = app.add_subcommand("bench", "benchmarks of the hot paths, JSON on stdout");
   bench->require_subcommand(1);
   // Each subcommand registers itself here (one line per command, defined in its own file).
@@ -39,7 +46,7 @@ int main(int argc, char** argv) {
   slopenav::bench::addBenchPlanCommand(*bench, options.config_dir);
   slopenav::bench::addBenchSimCommand(*bench);
   slopenav::bench::addBenchLioCommand(*bench, options.config_dir);
-  (void)bench;
+#endif
 
   try {
     app.parse(argc, argv);

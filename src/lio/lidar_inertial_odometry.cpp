@@ -1,10 +1,9 @@
 #include "slopenav/lio/lidar_inertial_odometry.hpp"
 
-#include <spdlog/spdlog.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "slopenav/common/stopwatch.hpp"
 
@@ -23,8 +22,9 @@ const char* unitName(AccelUnit unit) { return unit == AccelUnit::StandardGravity
 
 }  // namespace
 
-LidarInertialOdometry::LidarInertialOdometry(const LioConfig& config)
+LidarInertialOdometry::LidarInertialOdometry(const LioConfig& config, Logger log)
     : config_(config),
+      log_(std::move(log)),
       imu_in_body_(config.extrinsics.imuInBody()),
       body_in_imu_(imu_in_body_.inverse()),
       initializer_(config.initialisation),
@@ -51,22 +51,22 @@ std::optional<msgs::Odometry> LidarInertialOdometry::addImu(const msgs::ImuSampl
   const Stopwatch latency;
   if (!allFinite(sample.angular_velocity) || !allFinite(sample.linear_acceleration)) {
     if (worthLogging(++stats_.imu_non_finite)) {
-      spdlog::warn("lio: skipped an IMU sample with non-finite values at t={} ns ({} so far)", sample.stamp,
-                   stats_.imu_non_finite);
+      log_.warn("lio: skipped an IMU sample with non-finite values at t={} ns ({} so far)", sample.stamp,
+                stats_.imu_non_finite);
     }
     return std::nullopt;
   }
   if (last_imu_stamp_ && sample.stamp <= *last_imu_stamp_) {
     if (worthLogging(++stats_.imu_out_of_order)) {
-      spdlog::warn("lio: skipped an IMU sample at t={} ns, not after the previous one at {} ns ({} so far)",
-                   sample.stamp, *last_imu_stamp_, stats_.imu_out_of_order);
+      log_.warn("lio: skipped an IMU sample at t={} ns, not after the previous one at {} ns ({} so far)",
+                sample.stamp, *last_imu_stamp_, stats_.imu_out_of_order);
     }
     return std::nullopt;
   }
   if (last_imu_stamp_ && toSeconds(sample.stamp - *last_imu_stamp_) > config_.input.max_imu_gap_s) {
     ++stats_.imu_gaps;
-    spdlog::warn("lio: no IMU data for {:.3f} s before t={} ns; propagating across the gap ({} gaps so far)",
-                 toSeconds(sample.stamp - *last_imu_stamp_), sample.stamp, stats_.imu_gaps);
+    log_.warn("lio: no IMU data for {:.3f} s before t={} ns; propagating across the gap ({} gaps so far)",
+              toSeconds(sample.stamp - *last_imu_stamp_), sample.stamp, stats_.imu_gaps);
   }
   last_imu_stamp_ = sample.stamp;
   ++stats_.imu_samples;
@@ -76,8 +76,8 @@ std::optional<msgs::Odometry> LidarInertialOdometry::addImu(const msgs::ImuSampl
     if (!init) {
       if (initializer_.sawMotion() && !warned_not_static_) {
         warned_not_static_ = true;
-        spdlog::warn("lio: the IMU is not static; waiting up to {:.1f} s for a static window to initialise",
-                     config_.initialisation.max_wait_s);
+        log_.warn("lio: the IMU is not static; waiting up to {:.1f} s for a static window to initialise",
+                  config_.initialisation.max_wait_s);
       }
       return std::nullopt;
     }
@@ -92,8 +92,8 @@ std::optional<msgs::Odometry> LidarInertialOdometry::addImu(const msgs::ImuSampl
       if (!lidar_silent_) {
         lidar_silent_ = true;
         ++stats_.lidar_silences;
-        spdlog::warn("lio: no LiDAR frame for {:.2f} s at t={} ns: propagating on the IMU alone",
-                     toSeconds(reading.stamp - filter_reading_.stamp), reading.stamp);
+        log_.warn("lio: no LiDAR frame for {:.2f} s at t={} ns: propagating on the IMU alone",
+                  toSeconds(reading.stamp - filter_reading_.stamp), reading.stamp);
       }
       propagateFilterTo(reading.stamp - latency);
     }
@@ -142,13 +142,13 @@ void LidarInertialOdometry::initialise(const ImuInitialisation& init) {
   output_previous_stamp_ = init.stamp;
 
   if (init.static_start) {
-    spdlog::info(
+    log_.info(
         "lio: initialised at t={} ns from a static IMU (accelerometer in {}, scale {:.5f}, gyro bias "
         "[{:.4f} {:.4f} {:.4f}] rad/s)",
         init.stamp, unitName(init.unit), init.accel_scale, init.gyro_bias.x(), init.gyro_bias.y(),
         init.gyro_bias.z());
   } else {
-    spdlog::warn(
+    log_.warn(
         "lio: no static IMU window within {:.1f} s: initialised while moving at t={} ns (accelerometer in "
         "{}); gravity direction and gyro bias are unreliable",
         config_.initialisation.max_wait_s, init.stamp, unitName(init.unit));
@@ -159,7 +159,7 @@ void LidarInertialOdometry::initialise(const ImuInitialisation& init) {
     ++stats_.frames_before_init;
   }
   if (stats_.frames_before_init > 0) {
-    spdlog::info("lio: dropped {} frame(s) received before initialisation", stats_.frames_before_init);
+    log_.info("lio: dropped {} frame(s) received before initialisation", stats_.frames_before_init);
   }
 }
 
@@ -167,20 +167,20 @@ void LidarInertialOdometry::addLidar(msgs::LidarFrame frame) {
   ++stats_.frames_received;
   if (frame.points.empty()) {
     ++stats_.frames_corrupt;
-    spdlog::warn("lio: dropped an empty LiDAR frame at t={} ns", frame.timebase_ns);
+    log_.warn("lio: dropped an empty LiDAR frame at t={} ns", frame.timebase_ns);
     return;
   }
   const TimeNs end = frameEndTime(frame);
   if (toSeconds(end - frame.timebase_ns) > config_.input.max_frame_duration_s) {
     ++stats_.frames_corrupt;
-    spdlog::warn("lio: dropped a LiDAR frame at t={} ns spanning {:.3f} s (more than {:.3f} s)",
-                 frame.timebase_ns, toSeconds(end - frame.timebase_ns), config_.input.max_frame_duration_s);
+    log_.warn("lio: dropped a LiDAR frame at t={} ns spanning {:.3f} s (more than {:.3f} s)",
+              frame.timebase_ns, toSeconds(end - frame.timebase_ns), config_.input.max_frame_duration_s);
     return;
   }
   if (last_frame_start_ && (frame.timebase_ns <= *last_frame_start_ || end <= *last_frame_end_)) {
     if (worthLogging(++stats_.frames_out_of_order)) {
-      spdlog::warn("lio: dropped a LiDAR frame at t={} ns, not after the previous one at {} ns ({} so far)",
-                   frame.timebase_ns, *last_frame_start_, stats_.frames_out_of_order);
+      log_.warn("lio: dropped a LiDAR frame at t={} ns, not after the previous one at {} ns ({} so far)",
+                frame.timebase_ns, *last_frame_start_, stats_.frames_out_of_order);
     }
     return;
   }
@@ -189,9 +189,8 @@ void LidarInertialOdometry::addLidar(msgs::LidarFrame frame) {
     const TimeNs previous_duration = *last_frame_end_ - *last_frame_start_;
     if (frame.timebase_ns - *last_frame_end_ > previous_duration / 2 + 1) {
       ++stats_.lidar_gaps;
-      spdlog::warn(
-          "lio: {:.3f} s without LiDAR frames before t={} ns; propagating on the IMU ({} gaps so far)",
-          toSeconds(frame.timebase_ns - *last_frame_end_), frame.timebase_ns, stats_.lidar_gaps);
+      log_.warn("lio: {:.3f} s without LiDAR frames before t={} ns; propagating on the IMU ({} gaps so far)",
+                toSeconds(frame.timebase_ns - *last_frame_end_), frame.timebase_ns, stats_.lidar_gaps);
     }
   }
   last_frame_start_ = frame.timebase_ns;
@@ -202,9 +201,8 @@ void LidarInertialOdometry::addLidar(msgs::LidarFrame frame) {
   }
   if (initialised() && frame.timebase_ns < filter_reading_.stamp) {
     if (worthLogging(++stats_.frames_late)) {
-      spdlog::warn(
-          "lio: dropped a LiDAR frame at t={} ns that began before the filter's time {} ns ({} so far)",
-          frame.timebase_ns, filter_reading_.stamp, stats_.frames_late);
+      log_.warn("lio: dropped a LiDAR frame at t={} ns that began before the filter's time {} ns ({} so far)",
+                frame.timebase_ns, filter_reading_.stamp, stats_.frames_late);
     }
     return;
   }
@@ -215,8 +213,8 @@ void LidarInertialOdometry::addLidar(msgs::LidarFrame frame) {
     if (waiting_for_init) {
       ++stats_.frames_before_init;
     } else if (worthLogging(++stats_.frames_backlog)) {
-      spdlog::warn("lio: more than {} frames wait for IMU data; dropped the oldest ({} so far)",
-                   config_.input.max_pending_frames, stats_.frames_backlog);
+      log_.warn("lio: more than {} frames wait for IMU data; dropped the oldest ({} so far)",
+                config_.input.max_pending_frames, stats_.frames_backlog);
     }
   }
 }
@@ -267,10 +265,9 @@ void LidarInertialOdometry::processFrame(const msgs::LidarFrame& frame, TimeNs e
   if (split_.non_finite > 0) {
     stats_.non_finite_points += split_.non_finite;
     if (worthLogging(++stats_.frames_with_non_finite_points)) {
-      spdlog::warn(
-          "lio: skipped {} non-finite point(s) in the frame at t={} ns ({} points in {} frames so far)",
-          split_.non_finite, frame.timebase_ns, stats_.non_finite_points,
-          stats_.frames_with_non_finite_points);
+      log_.warn("lio: skipped {} non-finite point(s) in the frame at t={} ns ({} points in {} frames so far)",
+                split_.non_finite, frame.timebase_ns, stats_.non_finite_points,
+                stats_.frames_with_non_finite_points);
     }
   }
   const Pose lidar_in_imu = state_.lidarInImu();
@@ -299,8 +296,8 @@ void LidarInertialOdometry::processFrame(const msgs::LidarFrame& frame, TimeNs e
     stats_.searches += report.searches;
     if (!report.applied) {
       ++stats_.updates_skipped;
-      spdlog::warn("lio: only {} valid residual(s) in the frame at t={} ns (need {}): IMU propagation only",
-                   report.residuals, frame.timebase_ns, config_.registration.min_residuals);
+      log_.warn("lio: only {} valid residual(s) in the frame at t={} ns (need {}): IMU propagation only",
+                report.residuals, frame.timebase_ns, config_.registration.min_residuals);
     } else {
       ++stats_.updates;
       updated = true;
@@ -310,7 +307,7 @@ void LidarInertialOdometry::processFrame(const msgs::LidarFrame& frame, TimeNs e
       const bool degenerate = report.min_position_information < config_.degenerate_position_information;
       if (degenerate) ++stats_.degenerate_updates;
       if (degenerate && !was_degenerate_) {
-        spdlog::warn(
+        log_.warn(
             "lio: degenerate view at t={} ns (smallest position information {:.3g} 1/m^2): the "
             "position may drift along the unconstrained direction",
             end, report.min_position_information);

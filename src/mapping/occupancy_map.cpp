@@ -418,13 +418,16 @@ void OccupancyMap::castInvalidReturns(const msgs::RegisteredFrame& frame, const 
     const auto [begin, end] = shareOf(frame.invalid.size(), k, team_->size());
     for (std::size_t i = begin; i < end; ++i) {
       const msgs::InvalidReturn& r = frame.invalid[i];
-      if (r.line >= pattern.lines()) {
+      // The beam the sensor reported, else the pattern's (which needs a line it has).
+      const bool reported = !r.direction.isZero();
+      if (!reported && r.line >= pattern.lines()) {
         ++lane.counts.invalid_bad_line;
         continue;
       }
       const TimeNs t = frame.timebase_ns + static_cast<TimeNs>(r.offset_time_ns);
       const Pose pose = cursor.poseAt(t);
-      const Vec3 direction = (pose.orientation * pattern.direction(t, r.line)).normalized();
+      const Vec3 beam = reported ? r.direction.cast<double>().eval() : pattern.direction(t, r.line);
+      const Vec3 direction = (pose.orientation * beam).normalized();
       if (occupiedAlong(pose.position, pose.position + direction * ic.blind_check_range)) {
         ++lane.counts.blind_points;
         continue;

@@ -22,10 +22,11 @@ std::shared_ptr<const msgs::BeamPattern> required(std::shared_ptr<const msgs::Be
 
 }  // namespace
 
-NavigationStack::NavigationStack(const NavConfig& config, std::shared_ptr<const msgs::BeamPattern> pattern)
+NavigationStack::NavigationStack(const NavConfig& config, std::shared_ptr<const msgs::BeamPattern> pattern,
+                                 Logger log)
     : config_(config),
       pattern_(required(std::move(pattern))),
-      lio_(std::make_unique<lio::LidarInertialOdometry>(config.lio)),
+      lio_(std::make_unique<lio::LidarInertialOdometry>(config.lio, std::move(log))),
       map_(std::make_unique<mapping::OccupancyMap>(config.map)),
       frontend_(config.planner),
       controller_(std::make_unique<control::MpcController>(config.controller)),

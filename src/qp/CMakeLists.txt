@@ -4,7 +4,9 @@ slopenav_module(qp
   DEPS slopenav::common Eigen3::Eigen)
 
 # An independent reference solution of the same QPs by Ipopt (interior point), for the tests and
-# the benchmark only; the solver itself does not depend on it.
-slopenav_module(qp_reference
-  SOURCES ipopt_reference.cpp
-  DEPS slopenav::qp PkgConfig::IPOPT)
+# the benchmark only; the solver itself does not depend on it. Built when Ipopt is found.
+if(TARGET PkgConfig::IPOPT)
+  slopenav_module(qp_reference
+    SOURCES ipopt_reference.cpp
+    DEPS slopenav::qp PkgConfig::IPOPT)
+endif()

@@ -6,7 +6,10 @@ slopenav_test(test_control
 slopenav_test(test_control_allocation
   SOURCES test_control_allocation.cpp
   DEPS slopenav::control)
-# The controller flying the real vehicle model (quadrotor dynamics and rate autopilot).
-slopenav_test(test_control_closed_loop
-  SOURCES test_closed_loop.cpp
-  DEPS slopenav::control slopenav::vehicle)
+# The controller flying the real vehicle model (quadrotor dynamics and rate autopilot), part of
+# the simulator.
+if(SLOPENAV_BUILD_SIM)
+  slopenav_test(test_control_closed_loop
+    SOURCES test_closed_loop.cpp
+    DEPS slopenav::control slopenav::vehicle)
+endif()

@@ -12,9 +12,11 @@ add_test(NAME ReportRendersInChromium
 set_tests_properties(ReportRendersInChromium PROPERTIES TIMEOUT 600)
 
 # Every `slopenav bench` subject on a short workload: it runs and prints the issues' figures.
-add_test(NAME BenchCommandsPrintTheirFigures
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.sh $<TARGET_FILE:slopenav> ${CMAKE_CURRENT_BINARY_DIR}/bench_check)
-set_tests_properties(BenchCommandsPrintTheirFigures PROPERTIES TIMEOUT 600)
+if(SLOPENAV_BUILD_BENCH)
+  add_test(NAME BenchCommandsPrintTheirFigures
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.sh $<TARGET_FILE:slopenav> ${CMAKE_CURRENT_BINARY_DIR}/bench_check)
+  set_tests_properties(BenchCommandsPrintTheirFigures PROPERTIES TIMEOUT 600)
+endif()
 
 # Same seed, same bytes: every file `slopenav sim` writes, across two runs.
 add_test(NAME SimRecordingIsByteIdenticalForTheSameSeed

@@ -23,6 +23,7 @@
 #include <optional>
 #include <vector>
 
+#include "slopenav/common/log.hpp"
 #include "slopenav/common/pose.hpp"
 #include "slopenav/lio/imu_propagation.hpp"
 #include "slopenav/lio/iterated_update.hpp"
@@ -43,7 +44,8 @@ namespace slopenav::lio {
 
 class LidarInertialOdometry {
  public:
-  explicit LidarInertialOdometry(const LioConfig& config = {});
+  /// `log` receives the skipped inputs and state changes worth a line (stderr by default).
+  explicit LidarInertialOdometry(const LioConfig& config = {}, Logger log = Logger());
 
   /// Starts from a map of world points (e.g. a previous flight's) instead of building one from
   /// the first frame. Call before the first frame is processed.
@@ -85,6 +87,7 @@ class LidarInertialOdometry {
   ImuReading scaled(const msgs::ImuSample& sample) const;
 
   LioConfig config_;
+  Logger log_;
   Pose imu_in_body_;
   Pose body_in_imu_;
   StaticInitializer initializer_;

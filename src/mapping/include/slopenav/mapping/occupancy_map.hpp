@@ -8,7 +8,8 @@
 //  2. every valid point is cast from its own ray origin, the LiDAR position at its firing time,
 //     with an exact voxel traversal; each cell changes at most once per frame: a hit if any
 //     point of the frame ends in it, otherwise one miss if any ray crossed it;
-//  3. each invalid return's beam is recovered from the scan pattern; if the probability map
+//  3. each invalid return's beam is the one the sensor reported with it, or else recovered from
+//     the scan pattern; if the probability map
 //     (as updated by step 2) has an Occupied cell within blind_check_range along it, it is a
 //     near-range blind point and is discarded, otherwise it is an infinite point and is cast as
 //     a free ray, which updates only cells the frame has not updated yet;
@@ -71,7 +72,8 @@ class OccupancyMap final : public MapQuery {
   /// 3/64 byte per cell, are left out).
   std::size_t bytesPerCell() const { return sizeof(Cell) + inflation_.bytesPerCell(); }
 
-  /// Fuses one registered frame; `pattern` recovers the beams of its invalid returns.
+  /// Fuses one registered frame; `pattern` recovers the beams of its invalid returns that came
+  /// without a direction.
   FrameStats insertFrame(const msgs::RegisteredFrame& frame, const msgs::BeamPattern& pattern);
 
   /// Clears the map (every cell Unknown) and centres the window on `center`.

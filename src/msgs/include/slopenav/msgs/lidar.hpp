@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "slopenav/common/time.hpp"
+#include "slopenav/common/types.hpp"
 
 namespace slopenav::msgs {
 
@@ -32,6 +33,11 @@ struct LidarFrame {
   TimeNs timebase_ns = 0;  ///< firing time of the first point of the frame
   std::uint32_t lidar_id = 0;
   std::vector<LidarPoint> points;  ///< in firing order
+  /// The beams of the frame's invalid returns, when the sensor reports them: unit directions,
+  /// sensor frame, one per invalid return in the points' order (a Livox unit's spherical-
+  /// coordinate output keeps the angles of a beam that returned nothing). Empty: the consumer
+  /// recovers them from the scan pattern (msgs::BeamPattern).
+  std::vector<Vec3f> invalid_directions;
 };
 
 }  // namespace slopenav::msgs

@@ -1,7 +1,8 @@
 #pragma once
 // A LiDAR frame registered in the world frame by the localization module, as the mapping
 // module consumes it. Invalid returns keep their firing time and line so that their beam
-// direction can be recovered from the sensor's scan pattern (infinite-point ray casting).
+// direction can be recovered from the sensor's scan pattern (infinite-point ray casting), or the
+// direction itself when the sensor reported it.
 
 #include <cstdint>
 #include <vector>
@@ -19,6 +20,9 @@ struct RegisteredPoint {
 struct InvalidReturn {
   std::uint32_t offset_time_ns = 0;
   std::uint8_t line = 0;
+  /// The beam's unit direction in the sensor frame when the sensor reported it
+  /// (LidarFrame::invalid_directions); zero: recovered from the scan pattern.
+  Vec3f direction = Vec3f::Zero();
 };
 
 struct RegisteredFrame {

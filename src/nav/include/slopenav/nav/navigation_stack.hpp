@@ -30,6 +30,7 @@
 #include <string>
 #include <utility>
 
+#include "slopenav/common/log.hpp"
 #include "slopenav/common/stats.hpp"
 #include "slopenav/control/mpc_controller.hpp"
 #include "slopenav/lio/lidar_inertial_odometry.hpp"
@@ -88,7 +89,9 @@ class NavigationStack {
  public:
   /// `pattern` is the LiDAR's scan pattern, which recovers the beams of returns that came back as
   /// points at the origin (no return, or the near-range blind zone). Throws ConfigError without one.
-  NavigationStack(const NavConfig& config, std::shared_ptr<const msgs::BeamPattern> pattern);
+  /// `log` receives the modules' notes on skipped inputs (stderr by default).
+  NavigationStack(const NavConfig& config, std::shared_ptr<const msgs::BeamPattern> pattern,
+                  Logger log = Logger());
 
   void onImu(const msgs::ImuSample& sample);
   void onLidarFrame(msgs::LidarFrame frame);

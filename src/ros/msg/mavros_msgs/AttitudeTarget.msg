@@ -1,0 +1,14 @@
+# The autopilot's attitude setpoint, as MAVROS takes it on /mavros/setpoint_raw/attitude
+# (wire-compatible definition). slopenav sends body rates and thrust (type_mask 128).
+std_msgs/Header header
+
+uint8 type_mask
+uint8 IGNORE_ROLL_RATE=1
+uint8 IGNORE_PITCH_RATE=2
+uint8 IGNORE_YAW_RATE=4
+uint8 IGNORE_THRUST=64
+uint8 IGNORE_ATTITUDE=128
+
+geometry_msgs/Quaternion orientation
+geometry_msgs/Vector3 body_rate     # rad/s, body frame (FLU)
+float32 thrust                      # normalized, 0-1
