@@ -2,41 +2,46 @@
 // and IMU, the pilot's RC through MAVROS (or /joy) and the autopilot's state; publishes body-rate
 // and thrust setpoints to MAVROS, odometry and tf, the registered cloud, the maps, the reference
 // path and corridor, and the stack's status. Topics and every parameter: config/ros.yaml and the
-// stack's YAML files of the folder given by the private parameter ~config_dir.
-//
-// Private parameters: ~config_dir (the configuration folder), ~stats_file (where to write the
-// node's statistics as JSON at shutdown; empty: none).
+// stack's YAML files of the folder given by ~config_dir. ~stats_file: where to write the node's
+// statistics (JSON) at shutdown. Compiled as C++17 (see transport.hpp).
 
 #include <ros/ros.h>
 
-#include <cstdio>
 #include <fstream>
+#include <map>
 
-#include "ros_publisher_sink.hpp"
-#include "slopenav/msgs/mid360_pattern.hpp"
-#include "slopenav/ros/conversions.hpp"
-#include "slopenav/ros/stack_adapter.hpp"
-
-using namespace slopenav;
+#include "slopenav/ros/transport.hpp"
 
 namespace {
 
-// The scan pattern of lidar.yaml's `pattern` section (the rest of the file is the simulator's).
-std::shared_ptr<const msgs::BeamPattern> patternOf(const std::filesystem::path& config_dir) {
-  const ConfigNode lidar = ConfigNode::loadFile(config_dir / "lidar.yaml");
-  return std::make_shared<msgs::Mid360Pattern>(msgs::Mid360PatternConfig::fromYaml(lidar.child("pattern")));
-}
+using namespace slopenav::ros;
 
-void writeStats(const std::string& file, const slopenav::ros::AdapterStats& s) {
-  if (file.empty()) return;
-  std::ofstream out(file);
-  const StreamingSummary& l = s.frame_to_command_ms;
-  out << "{\"lidar_frames\": " << s.lidar_frames << ", \"imu_samples\": " << s.imu_samples
-      << ", \"rc_messages\": " << s.rc_messages << ", \"setpoints\": " << s.setpoints
-      << ", \"setpoints_withheld_manual\": " << s.setpoints_withheld
-      << ", \"frame_to_command_ms\": {\"count\": " << l.count()
-      << ", \"median\": " << (l.count() ? l.quantile(0.5) : 0.0)
-      << ", \"p99\": " << (l.count() ? l.quantile(0.99) : 0.0) << "}}\n";
+class Publishers final : public OutputSink {
+ public:
+  explicit Publishers(::ros::NodeHandle& nh) : nh_(nh) {}
+  void publish(const std::string& t, const mavros_msgs::AttitudeTarget& m) override { send(t, m); }
+  void publish(const std::string& t, const nav_msgs::Odometry& m) override { send(t, m); }
+  void publish(const std::string& t, const tf2_msgs::TFMessage& m) override { send(t, m); }
+  void publish(const std::string& t, const sensor_msgs::PointCloud2& m) override { send(t, m); }
+  void publish(const std::string& t, const visualization_msgs::Marker& m) override { send(t, m); }
+  void publish(const std::string& t, const std_msgs::String& m) override { send(t, m); }
+
+ private:
+  template <typename M>
+  void send(const std::string& topic, const M& msg) {
+    auto it = publishers_.find(topic);
+    if (it == publishers_.end()) it = publishers_.emplace(topic, nh_.advertise<M>(topic, 10)).first;
+    it->second.publish(msg);
+  }
+  ::ros::NodeHandle& nh_;
+  std::map<std::string, ::ros::Publisher> publishers_;
+};
+
+template <typename M>
+::ros::Subscriber subscribe(::ros::NodeHandle& nh, const std::string& topic, std::uint32_t queue, StackPort& port) {
+  return nh.subscribe<M>(
+      topic, queue, [&port, topic](const typename M::ConstPtr& m) { port.on(topic, *m); }, ::ros::VoidConstPtr(),
+      ::ros::TransportHints().tcpNoDelay());
 }
 
 }  // namespace
@@ -47,55 +52,30 @@ int main(int argc, char** argv) {
   const std::string config_dir = pnh.param<std::string>("config_dir", SLOPENAV_CONFIG_DIR);
   const std::string stats_file = pnh.param<std::string>("stats_file", "");
   try {
-    const nav::NavConfig nav_config = nav::NavConfig::load(config_dir);
-    const slopenav::ros::RosConfig config = slopenav::ros::RosConfig::load(config_dir);
-    slopenav::ros::RosPublisherSink sink(nh);
-    slopenav::ros::StackAdapter adapter(nav_config, config, patternOf(config_dir), sink,
-                                        Logger([](LogLevel level, const std::string& m) {
-                                          if (level == LogLevel::Warn)
-                                            ROS_WARN("%s", m.c_str());
-                                          else
-                                            ROS_INFO("%s", m.c_str());
-                                        }));
-    const auto hints = ::ros::TransportHints().tcpNoDelay();
+    Publishers sink(nh);
+    const auto port = makeStackPort(config_dir, sink, [](bool warning, const std::string& m) {
+      if (warning) ROS_WARN("%s", m.c_str());
+      else ROS_INFO("%s", m.c_str());
+    });
+    const StackPort::Inputs& in = port->inputs();
     std::vector<::ros::Subscriber> subscribers;
-    if (config.lidar.input == slopenav::ros::LidarInput::CustomMsg) {
-      subscribers.push_back(nh.subscribe<livox_ros_driver2::CustomMsg>(
-          config.topics.lidar, 10,
-          [&](const livox_ros_driver2::CustomMsg::ConstPtr& m) { adapter.onLidar(*m); },
-          ::ros::VoidConstPtr(), hints));
-    } else {
-      subscribers.push_back(nh.subscribe<sensor_msgs::PointCloud2>(
-          config.topics.lidar, 10,
-          [&](const sensor_msgs::PointCloud2::ConstPtr& m) { adapter.onPointCloud(*m); },
-          ::ros::VoidConstPtr(), hints));
-    }
-    subscribers.push_back(nh.subscribe<sensor_msgs::Imu>(
-        config.topics.imu, 400, [&](const sensor_msgs::Imu::ConstPtr& m) { adapter.onImu(*m); },
-        ::ros::VoidConstPtr(), hints));
-    if (config.rc.source == slopenav::ros::RcSource::RcIn) {
-      subscribers.push_back(nh.subscribe<mavros_msgs::RCIn>(
-          config.topics.rc, 10, [&](const mavros_msgs::RCIn::ConstPtr& m) { adapter.onRc(*m); },
-          ::ros::VoidConstPtr(), hints));
-    } else {
-      subscribers.push_back(nh.subscribe<sensor_msgs::Joy>(
-          config.topics.joy, 10, [&](const sensor_msgs::Joy::ConstPtr& m) { adapter.onJoy(*m); },
-          ::ros::VoidConstPtr(), hints));
-    }
-    subscribers.push_back(nh.subscribe<mavros_msgs::State>(
-        config.topics.state, 10, [&](const mavros_msgs::State::ConstPtr& m) { adapter.onState(*m); }));
-    // The stack ticks with every IMU sample; this timer keeps the setpoints (braking ones) going
-    // when the sensors fall silent.
-    const TimeNs period = periodOf(config.autopilot.setpoint_rate_hz);
-    const ::ros::Timer timer =
-        nh.createTimer(::ros::Duration(toSeconds(period)), [&](const ::ros::TimerEvent&) {
-          const TimeNs now = slopenav::ros::toTimeNs(::ros::Time::now());
-          if (now - adapter.lastTick() >= period) adapter.tick(now);
-        });
-    ROS_INFO("slopenav_node: configuration %s, LiDAR on %s, IMU on %s, setpoints to %s", config_dir.c_str(),
-             config.topics.lidar.c_str(), config.topics.imu.c_str(), config.topics.attitude.c_str());
+    if (in.point_cloud) subscribers.push_back(subscribe<sensor_msgs::PointCloud2>(nh, in.lidar, 10, *port));
+    else subscribers.push_back(subscribe<livox_ros_driver2::CustomMsg>(nh, in.lidar, 10, *port));
+    subscribers.push_back(subscribe<sensor_msgs::Imu>(nh, in.imu, 400, *port));
+    if (in.joy_source) subscribers.push_back(subscribe<sensor_msgs::Joy>(nh, in.joy, 10, *port));
+    else subscribers.push_back(subscribe<mavros_msgs::RCIn>(nh, in.rc, 10, *port));
+    subscribers.push_back(subscribe<mavros_msgs::State>(nh, in.state, 10, *port));
+    // The stack ticks with every IMU sample; the timer keeps the (braking) setpoints going when
+    // the sensors fall silent.
+    const std::int64_t period = port->setpointPeriodNs();
+    const ::ros::Timer timer = nh.createTimer(::ros::Duration(static_cast<double>(period) * 1e-9), [&](const ::ros::TimerEvent&) {
+      const auto now = static_cast<std::int64_t>(::ros::Time::now().toNSec());
+      if (now - port->lastTick() >= period) port->tick(now);
+    });
+    ROS_INFO("slopenav_node: configuration %s, LiDAR on %s, IMU on %s", config_dir.c_str(), in.lidar.c_str(),
+             in.imu.c_str());
     ::ros::spin();
-    writeStats(stats_file, adapter.stats());
+    if (!stats_file.empty()) std::ofstream(stats_file) << port->statsJson() << "\n";
   } catch (const std::exception& e) {
     ROS_FATAL("slopenav_node: %s", e.what());
     return 1;

@@ -35,14 +35,28 @@ foreach(msg_file ${msg_files})
 endforeach()
 add_custom_target(slopenav_ros_messages DEPENDS ${headers})
 
-# Messages, conversions, the RC and thrust mappings and the stack adapter.
+# Every target of the adapter sees the generated headers before Debian's.
+target_include_directories(slopenav_ros1 SYSTEM BEFORE INTERFACE ${generated})
+add_dependencies(slopenav_ros1 slopenav_ros_messages)
+
+# What serializes (bags here, publishers and subscribers in the programs) is C++17 and sees only
+# transport.hpp: ROS 1's serialization headers use std::allocator<T>::rebind, gone in C++20.
+slopenav_module(ros_transport
+  SOURCES bag_io.cpp
+  DEPS slopenav_ros1)
+set_target_properties(slopenav_ros_transport PROPERTIES CXX_STANDARD 17)
+
+# Messages to the stack's structs, the RC and thrust mappings and the stack adapter.
 slopenav_module(ros
   SOURCES ros_config.cpp rc_mapping.cpp conversions.cpp stack_adapter.cpp
-  DEPS slopenav::nav slopenav_ros1)
-add_dependencies(slopenav_ros slopenav_ros_messages)
-target_include_directories(slopenav_ros SYSTEM BEFORE PUBLIC ${generated})
+  DEPS slopenav::nav slopenav::ros_transport)
 
 # Bags: the simulator's flight recorded with the real topics, and the replay of a recorded flight.
 slopenav_module(ros_bag
   SOURCES bag_recorder.cpp replay.cpp
   DEPS slopenav::ros slopenav::eval)
+
+# The stack and the simulator behind the transport's ports, for the ROS programs.
+slopenav_module(ros_ports
+  SOURCES stack_port.cpp sim_port.cpp
+  DEPS slopenav::ros_bag)

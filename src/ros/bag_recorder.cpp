@@ -1,29 +1,18 @@
 #include "slopenav/ros/bag_recorder.hpp"
 
-#include <mavros_msgs/RCIn.h>
-
-#include <stdexcept>
-
 #include "slopenav/ros/conversions.hpp"
 #include "slopenav/ros/rc_mapping.hpp"
 
 namespace slopenav::ros {
 
 SimBagRecorder::SimBagRecorder(const std::filesystem::path& file, const RosConfig& config, bool imu_in_g)
-    : config_(config),
+    : bag_(file.string()),
+      config_(config),
       epoch_(fromSeconds(config.sim.epoch_s)),
-      accel_to_g_(imu_in_g ? 1.0 : kMetresPerSecondSquaredToG) {
-  try {
-    bag_.open(file.string(), rosbag::bagmode::Write);
-  } catch (const rosbag::BagException& e) {
-    throw std::runtime_error(file.string() + ": cannot write the bag: " + e.what());
-  }
-}
-
-SimBagRecorder::~SimBagRecorder() { bag_.close(); }
+      accel_to_g_(imu_in_g ? 1.0 : kMetresPerSecondSquaredToG) {}
 
 void SimBagRecorder::record(const sim::Simulator& sim, const sim::SensorOutputs& outputs) {
-  const ::ros::Time now = toRosTime(sim.now() + epoch_);
+  const TimeNs now = sim.now() + epoch_;
   if (outputs.imu) {
     msgs::ImuSample sample = *outputs.imu;
     sample.stamp += epoch_;

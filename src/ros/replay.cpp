@@ -1,8 +1,6 @@
 #include "slopenav/ros/replay.hpp"
 
 #include <fmt/format.h>
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
 
 #include <cstring>
 #include <fstream>
@@ -24,22 +22,8 @@ namespace slopenav::ros {
 
 namespace {
 
-struct TopicInfo {
-  std::string type;
-  std::uint64_t messages = 0;
-};
-
-// The bag's topics by name.
-std::map<std::string, TopicInfo> topicsOf(const rosbag::Bag& bag) {
-  std::map<std::string, TopicInfo> topics;
-  rosbag::View view(bag);
-  for (const rosbag::ConnectionInfo* c : view.getConnections()) topics[c->topic].type = c->datatype;
-  for (const rosbag::MessageInstance& m : view) ++topics[m.getTopic()].messages;
-  return topics;
-}
-
 // Every needed topic with an accepted type, or an error that says what is missing and what is there.
-void requireTopics(const std::map<std::string, TopicInfo>& topics, const RosConfig& c,
+void requireTopics(const std::map<std::string, BagTopic>& topics, const RosConfig& c,
                    const std::string& bag) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> needed = {
       {c.topics.lidar,
@@ -68,23 +52,18 @@ void requireTopics(const std::map<std::string, TopicInfo>& topics, const RosConf
 // The stack's outputs into a bag at the replay's time, and the registered cloud for cloud.ply.
 class BagSink final : public OutputSink {
  public:
-  BagSink(const std::filesystem::path& file, const std::string& cloud_topic) : cloud_topic_(cloud_topic) {
-    bag_.open(file.string(), rosbag::bagmode::Write);
-  }
-  void setTime(TimeNs t) { now_ = toRosTime(t); }
+  BagSink(const std::filesystem::path& file, const std::string& cloud_topic)
+      : bag_(file.string()), cloud_topic_(cloud_topic) {}
+  void setTime(TimeNs t) { now_ = t; }
   const eval::VoxelCloud& cloud() const { return cloud_; }
 
-  void publish(const std::string& topic, const mavros_msgs::AttitudeTarget& msg) override {
-    write(topic, msg);
-  }
-  void publish(const std::string& topic, const nav_msgs::Odometry& msg) override { write(topic, msg); }
-  void publish(const std::string& topic, const tf2_msgs::TFMessage& msg) override { write(topic, msg); }
-  void publish(const std::string& topic, const visualization_msgs::Marker& msg) override {
-    write(topic, msg);
-  }
-  void publish(const std::string& topic, const std_msgs::String& msg) override { write(topic, msg); }
+  void publish(const std::string& topic, const mavros_msgs::AttitudeTarget& msg) override { bag_.write(topic, now_, msg); }
+  void publish(const std::string& topic, const nav_msgs::Odometry& msg) override { bag_.write(topic, now_, msg); }
+  void publish(const std::string& topic, const tf2_msgs::TFMessage& msg) override { bag_.write(topic, now_, msg); }
+  void publish(const std::string& topic, const visualization_msgs::Marker& msg) override { bag_.write(topic, now_, msg); }
+  void publish(const std::string& topic, const std_msgs::String& msg) override { bag_.write(topic, now_, msg); }
   void publish(const std::string& topic, const sensor_msgs::PointCloud2& msg) override {
-    write(topic, msg);
+    bag_.write(topic, now_, msg);
     if (topic != cloud_topic_) return;
     for (std::size_t i = 0; i < msg.width; ++i) {
       Vec3f p;
@@ -94,14 +73,106 @@ class BagSink final : public OutputSink {
   }
 
  private:
-  template <typename M>
-  void write(const std::string& topic, const M& msg) {
-    bag_.write(topic, now_, msg);
-  }
-  rosbag::Bag bag_;
-  ::ros::Time now_ = ::ros::TIME_MIN;
+  BagWriter bag_;
+  TimeNs now_ = 0;
   std::string cloud_topic_;
   eval::VoxelCloud cloud_{0.1};
+};
+
+// Feeds the bag's messages to the adapter and records the flight for the summary and report.
+class Replayer final : public MessageVisitor {
+ public:
+  Replayer(const ReplayInputs& inputs, BagSink& sink, StackAdapter& adapter)
+      : c_(inputs.ros), sink_(sink), adapter_(adapter), sticks_(inputs.nav.planner.joystick) {
+    record.assistant = "slopenav (replay)";
+  }
+
+  void at(std::int64_t t) override {
+    sink_.setTime(t);
+    if (!first) first = t;
+    last = t;
+  }
+  void on(const std::string& topic, const livox_ros_driver2::CustomMsg& msg) override {
+    if (topic != c_.topics.lidar) return;
+    adapter_.onLidar(msg);
+    after(topic);
+  }
+  void on(const std::string& topic, const sensor_msgs::PointCloud2& msg) override {
+    if (topic != c_.topics.lidar) return;
+    adapter_.onPointCloud(msg);
+    after(topic);
+  }
+  void on(const std::string& topic, const sensor_msgs::Imu& msg) override {
+    if (topic != c_.topics.imu) return;
+    adapter_.onImu(msg);
+    const auto& odometry = adapter_.stack().odometry();
+    if (odometry && (record.estimated_trajectory.empty() || record.estimated_trajectory.back().stamp != odometry->stamp))
+      record.estimated_trajectory.push_back({odometry->stamp, {odometry->position, odometry->orientation}});
+    after(topic);
+  }
+  void on(const std::string& topic, const mavros_msgs::RCIn& msg) override {
+    if (topic != c_.topics.rc) return;
+    adapter_.onRc(msg);
+    // The series keeps what the pilot asked for.
+    if (auto asked = sticksFromPwm(msg.channels, toTimeNs(msg.header.stamp), c_.rc)) joystick_ = *asked;
+    after(topic);
+  }
+  void on(const std::string& topic, const sensor_msgs::Joy& msg) override {
+    if (topic != c_.topics.joy) return;
+    adapter_.onJoy(msg);
+    if (auto asked = sticksFromAxes(msg.axes, toTimeNs(msg.header.stamp), c_.rc)) joystick_ = *asked;
+    after(topic);
+  }
+  void on(const std::string& topic, const mavros_msgs::State& msg) override {
+    if (topic != c_.topics.state) return;
+    adapter_.onState(msg);
+    after(topic);
+  }
+  void on(const std::string& topic, const nav_msgs::Odometry& msg) override {
+    if (topic != c_.topics.ground_truth) return;
+    latest_truth_ = fromOdometry(msg);
+    truth.push_back({latest_truth_->stamp, {latest_truth_->position, latest_truth_->orientation}});
+    after(topic);
+  }
+
+  eval::FlightRecord record;
+  std::vector<StampedPose> truth;
+  std::map<std::string, std::uint64_t> used;
+  std::optional<TimeNs> first;
+  TimeNs last = 0;
+
+ private:
+  // The report's series at 10 Hz: the truth where the bag has it, else the stack's own estimate.
+  void after(const std::string& topic) {
+    ++used[topic];
+    if (!next_series_) next_series_ = last;
+    const std::optional<msgs::Odometry>& state = latest_truth_ ? latest_truth_ : adapter_.stack().odometry();
+    if (last < *next_series_ || !state) return;
+    *next_series_ += periodOf(10.0);
+    eval::SeriesSample s;
+    s.t = toSeconds(last - *first);
+    s.position = state->position;
+    s.velocity = state->velocity;
+    s.d_min = s.clearance = std::numeric_limits<double>::infinity();
+    const double yaw = yawOf(state->orientation);
+    const planning::LocalGoal goal = sticks_.map(joystick_, state->position, yaw);
+    s.stick_velocity = goal.valid() ? (yawRotation(yaw) * goal.velocity_yaw_frame).eval() : Vec3::Zero().eval();
+    if (const control::Command* command = adapter_.stack().lastCommand()) s.mode = command->mode;
+    s.pilot_manual = !adapter_.stackFlies();
+    if (!record.series.empty()) record.trajectory_length += (state->position - previous_).norm();
+    previous_ = state->position;
+    record.max_speed = std::max(record.max_speed, state->velocity.norm());
+    record.series.push_back(s);
+  }
+
+  const RosConfig& c_;
+  BagSink& sink_;
+  StackAdapter& adapter_;
+  planning::JoystickMapping sticks_;
+  msgs::JoystickCommand joystick_;
+  std::optional<msgs::Odometry> latest_truth_;
+  std::optional<TimeNs> next_series_;
+  Vec3 previous_ = Vec3::Zero();
 };
 
 }  // namespace
@@ -109,14 +180,8 @@ class BagSink final : public OutputSink {
 nlohmann::json replayBag(const ReplayInputs& inputs, const std::filesystem::path& bag_file,
                          const std::filesystem::path& out, Logger log) {
   const RosConfig& c = inputs.ros;
-  rosbag::Bag bag;
-  try {
-    bag.open(bag_file.string(), rosbag::bagmode::Read);
-  } catch (const rosbag::BagException& e) {
-    throw std::runtime_error(bag_file.string() + ": cannot read the bag: " + e.what());
-  }
-  const auto topics = topicsOf(bag);
-  requireTopics(topics, c, bag_file.string());
+  const BagReader bag(bag_file.string());
+  requireTopics(bag.topics(), c, bag_file.string());
 
   std::filesystem::create_directories(out);
   BagSink sink(out / "stack_outputs.bag", c.topics.registered_cloud);
@@ -127,84 +192,14 @@ nlohmann::json replayBag(const ReplayInputs& inputs, const std::filesystem::path
   offboard.mode = c.autopilot.offboard_mode;
   adapter.onState(offboard);
 
-  eval::FlightRecord record;
-  record.assistant = "slopenav (replay)";
-  std::vector<StampedPose> truth;
-  std::optional<msgs::Odometry> latest_truth;
-  const planning::JoystickMapping sticks(inputs.nav.planner.joystick);
-  msgs::JoystickCommand joystick;
-  const TimeNs series_period = periodOf(10.0);
-  std::optional<TimeNs> first, next_series;
-  TimeNs last = 0;
-  Vec3 previous = Vec3::Zero();
-  std::map<std::string, std::uint64_t> used;
-
+  Replayer replay(inputs, sink, adapter);
   const Stopwatch wall;
-  rosbag::View view(bag);  // in time order over every topic
-  for (const rosbag::MessageInstance& m : view) {
-    const TimeNs t = toTimeNs(m.getTime());
-    sink.setTime(t);
-    if (!first) first = t;
-    last = t;
-    const std::string& topic = m.getTopic();
-    ++used[topic];
-    if (topic == c.topics.lidar) {
-      if (auto msg = m.instantiate<livox_ros_driver2::CustomMsg>())
-        adapter.onLidar(*msg);
-      else if (auto cloud = m.instantiate<sensor_msgs::PointCloud2>())
-        adapter.onPointCloud(*cloud);
-    } else if (topic == c.topics.imu) {
-      if (auto msg = m.instantiate<sensor_msgs::Imu>()) adapter.onImu(*msg);
-      const auto& odometry = adapter.stack().odometry();
-      if (odometry && (record.estimated_trajectory.empty() ||
-                       record.estimated_trajectory.back().stamp != odometry->stamp))
-        record.estimated_trajectory.push_back({odometry->stamp, {odometry->position, odometry->orientation}});
-    } else if (topic == c.topics.rc || topic == c.topics.joy) {
-      // The adapter feeds the stack; the series keeps what the pilot asked for.
-      std::optional<msgs::JoystickCommand> asked;
-      if (auto rc = m.instantiate<mavros_msgs::RCIn>()) {
-        adapter.onRc(*rc);
-        asked = sticksFromPwm(rc->channels, toTimeNs(rc->header.stamp), c.rc);
-      } else if (auto joy = m.instantiate<sensor_msgs::Joy>()) {
-        adapter.onJoy(*joy);
-        asked = sticksFromAxes(joy->axes, toTimeNs(joy->header.stamp), c.rc);
-      }
-      if (asked) joystick = *asked;
-    } else if (topic == c.topics.state) {
-      if (auto msg = m.instantiate<mavros_msgs::State>()) adapter.onState(*msg);
-    } else if (topic == c.topics.ground_truth) {
-      if (auto msg = m.instantiate<nav_msgs::Odometry>()) {
-        latest_truth = fromOdometry(*msg);
-        truth.push_back({latest_truth->stamp, {latest_truth->position, latest_truth->orientation}});
-      }
-    } else {
-      --used[topic];
-      continue;
-    }
-    // The report's series: the truth where the bag has it, else the stack's own estimate.
-    if (!next_series) next_series = t;
-    const std::optional<msgs::Odometry>& state = latest_truth ? latest_truth : adapter.stack().odometry();
-    if (t >= *next_series && state) {
-      *next_series += series_period;
-      eval::SeriesSample s;
-      s.t = toSeconds(t - *first);
-      s.position = state->position;
-      s.velocity = state->velocity;
-      s.d_min = s.clearance = std::numeric_limits<double>::infinity();
-      const planning::LocalGoal goal = sticks.map(joystick, state->position, yawOf(state->orientation));
-      s.stick_velocity = goal.valid()
-                             ? (yawRotation(yawOf(state->orientation)) * goal.velocity_yaw_frame).eval()
-                             : Vec3::Zero().eval();
-      if (const control::Command* command = adapter.stack().lastCommand()) s.mode = command->mode;
-      s.pilot_manual = !adapter.stackFlies();
-      if (!record.series.empty()) record.trajectory_length += (state->position - previous).norm();
-      previous = state->position;
-      record.max_speed = std::max(record.max_speed, state->velocity.norm());
-      record.series.push_back(s);
-    }
-  }
+  bag.visit(replay);
   const double wall_s = wall.elapsedMs() * 1e-3;
-  const double bag_s = first ? toSeconds(last - *first) : 0.0;
+  const double bag_s = replay.first ? toSeconds(replay.last - *replay.first) : 0.0;
+  eval::FlightRecord& record = replay.record;
+  const std::vector<StampedPose>& truth = replay.truth;
+  const std::map<std::string, std::uint64_t>& used = replay.used;
   record.flight_time_s = bag_s;
 
   // The truth at each estimate's stamp, where the truth covers it.

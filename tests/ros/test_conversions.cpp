@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <sensor_msgs/point_cloud2_iterator.h>
+
 #include "slopenav/ros/conversions.hpp"
 
 using namespace slopenav;

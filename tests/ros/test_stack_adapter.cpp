@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-#include <rosbag/bag.h>
 
 #include <map>
 
@@ -98,10 +97,10 @@ TEST(Replay, ABagWithoutTheNeededTopicsIsRefusedListingWhatItHas) {
   std::filesystem::create_directories(dir);
   const auto bag_file = dir / "imu_only.bag";
   {
-    rosbag::Bag bag(bag_file.string(), rosbag::bagmode::Write);
+    adapter::BagWriter bag(bag_file.string());
     sensor_msgs::Imu imu;
     imu.header.stamp = adapter::toRosTime(fromSeconds(1000.0));
-    bag.write("/livox/imu", imu.header.stamp, imu);
+    bag.write("/livox/imu", fromSeconds(1000.0), imu);
   }
   const adapter::ReplayInputs inputs{nav::NavConfig::load(SLOPENAV_CONFIG_DIR),
                                      adapter::RosConfig::load(SLOPENAV_CONFIG_DIR),

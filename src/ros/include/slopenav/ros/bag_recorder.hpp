@@ -6,12 +6,11 @@
 // and the truth as nav_msgs/Odometry on /ground_truth at the IMU rate. ROS time is simulated
 // time plus ros.yaml's sim epoch.
 
-#include <rosbag/bag.h>
-
 #include <cstdint>
 #include <filesystem>
 
 #include "slopenav/ros/ros_config.hpp"
+#include "slopenav/ros/transport.hpp"
 #include "slopenav/sim/simulator.hpp"
 
 namespace slopenav::ros {
@@ -23,7 +22,6 @@ class SimBagRecorder {
  public:
   /// Throws std::runtime_error naming the file when it cannot be written.
   SimBagRecorder(const std::filesystem::path& file, const RosConfig& config, bool imu_in_g);
-  ~SimBagRecorder();
 
   /// One simulator step's outputs (the truth with each IMU sample).
   void record(const sim::Simulator& sim, const sim::SensorOutputs& outputs);
@@ -33,7 +31,7 @@ class SimBagRecorder {
   std::uint64_t rcMessages() const { return rc_messages_; }
 
  private:
-  rosbag::Bag bag_;
+  BagWriter bag_;
   RosConfig config_;
   TimeNs epoch_;
   double accel_to_g_;

@@ -10,18 +10,6 @@
 // stop, and PX4 leaves OFFBOARD (at once when the same switch is its offboard switch, else on
 // the stream's loss), so the pilot flies; the stack goes on seeing the sensors meanwhile.
 
-#include <livox_ros_driver2/CustomMsg.h>
-#include <mavros_msgs/AttitudeTarget.h>
-#include <mavros_msgs/RCIn.h>
-#include <mavros_msgs/State.h>
-#include <nav_msgs/Odometry.h>
-#include <sensor_msgs/Imu.h>
-#include <sensor_msgs/Joy.h>
-#include <sensor_msgs/PointCloud2.h>
-#include <std_msgs/String.h>
-#include <tf2_msgs/TFMessage.h>
-#include <visualization_msgs/Marker.h>
-
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -35,20 +23,9 @@
 #include "slopenav/msgs/beam_pattern.hpp"
 #include "slopenav/nav/navigation_stack.hpp"
 #include "slopenav/ros/ros_config.hpp"
+#include "slopenav/ros/transport.hpp"
 
 namespace slopenav::ros {
-
-/// Where the adapter's outputs go, one call per message, with the topic from ros.yaml.
-class OutputSink {
- public:
-  virtual ~OutputSink() = default;
-  virtual void publish(const std::string& topic, const mavros_msgs::AttitudeTarget& msg) = 0;
-  virtual void publish(const std::string& topic, const nav_msgs::Odometry& msg) = 0;
-  virtual void publish(const std::string& topic, const tf2_msgs::TFMessage& msg) = 0;
-  virtual void publish(const std::string& topic, const sensor_msgs::PointCloud2& msg) = 0;
-  virtual void publish(const std::string& topic, const visualization_msgs::Marker& msg) = 0;
-  virtual void publish(const std::string& topic, const std_msgs::String& msg) = 0;
-};
 
 /// A scan pattern whose time 0 falls at `epoch` on the shared clock (the unit's firing sequence
 /// started then).
