@@ -10,7 +10,12 @@ mkdir -p "$work"
 port=$("$python" -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOME=$work/ros_home ROS_LOG_DIR=$work/log
 pids=()
-cleanup() { for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
+stop() {  # stop <pid>: SIGINT (a ROS node's clean shutdown), SIGKILL after 5 s
+  kill -INT "$1" 2>/dev/null || return 0
+  for _ in $(seq 50); do kill -0 "$1" 2>/dev/null || return 0; sleep 0.1; done
+  kill -KILL "$1" 2>/dev/null || true
+}
+cleanup() { for p in "${pids[@]}"; do stop "$p"; done; }
 trap cleanup EXIT
 
 rosmaster --core -p "$port" >"$work/master.log" 2>&1 &
@@ -24,8 +29,7 @@ node_pid=$!
 pids+=($node_pid)
 "$sim_exe" _config_dir:="$config" _scenario:=narrow _duration_s:=10 _summary:="$work/sitl.json" >"$work/sim.log" 2>&1 ||
   { cat "$work/sim.log" "$work/node.log"; exit 1; }
-kill -INT "$node_pid"
-for _ in $(seq 100); do kill -0 "$node_pid" 2>/dev/null || break; sleep 0.1; done
+stop "$node_pid"
 cat "$work/sitl.json"
 [ -f "$work/node_stats.json" ] && cat "$work/node_stats.json"
 "$python" - "$work/sitl.json" <<'PY'

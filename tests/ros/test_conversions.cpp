@@ -1,8 +1,7 @@
 #include <gtest/gtest.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <cmath>
-
-#include <sensor_msgs/point_cloud2_iterator.h>
 
 #include "slopenav/ros/conversions.hpp"
 
@@ -76,11 +75,11 @@ TEST(Conversions, APointCloud2WithSphericalAnglesGivesTheNoReturnsTheirBeams) {
   m.resize(2);
   sensor_msgs::PointCloud2Iterator<float> x(msg, "x"), theta(msg, "theta"), phi(msg, "phi");
   sensor_msgs::PointCloud2Iterator<std::uint32_t> offset(msg, "offset_time");
-  x[0] = 2.0f;  // a return; the second point stays at the origin: no return
-  x[1] = 0.0f;
-  theta[1] = static_cast<float>(kPi / 2.0);
-  phi[1] = static_cast<float>(kPi / 2.0);  // straight along +y
-  offset[1] = 1234;
+  *x = 2.0f;  // a return; the second point stays at the origin: no return
+  ++x, ++theta, ++phi, ++offset;
+  *theta = static_cast<float>(kPi / 2.0);
+  *phi = static_cast<float>(kPi / 2.0);  // straight along +y
+  *offset = 1234;
   const auto frame = slopenav::ros::fromPointCloud2(msg, true);
   ASSERT_TRUE(std::holds_alternative<msgs::LidarFrame>(frame));
   const auto& f = std::get<msgs::LidarFrame>(frame);
