@@ -20,6 +20,10 @@ std::shared_ptr<const msgs::BeamPattern> required(std::shared_ptr<const msgs::Be
   return pattern;
 }
 
+// Standing, the odometry says the drone left the ground by other means (the pilot took off in
+// the autopilot's own mode) once it rose this much or moves this fast: it is flying.
+constexpr double kRiseOffTheGround = 0.3;   // m
+constexpr double kSpeedOffTheGround = 0.5;  // m/s
 // A take-off ends at its hover point once the drone is this close to it and this slow.
 constexpr double kTakeoffArrival = 0.1;      // m
 constexpr double kTakeoffSettleSpeed = 0.2;  // m/s
@@ -38,10 +42,11 @@ const char* toString(FlightPhase phase) {
   return "unknown";
 }
 
-NavigationStack::NavigationStack(const NavConfig& config, std::shared_ptr<const msgs::BeamPattern> pattern)
+NavigationStack::NavigationStack(const NavConfig& config, std::shared_ptr<const msgs::BeamPattern> pattern,
+                                 Logger log)
     : config_(config),
       pattern_(required(std::move(pattern))),
-      lio_(std::make_unique<lio::LidarInertialOdometry>(config.lio)),
+      lio_(std::make_unique<lio::LidarInertialOdometry>(config.lio, std::move(log))),
       map_(std::make_unique<mapping::OccupancyMap>(config.map)),
       frontend_(config.planner),
       controller_(std::make_unique<control::MpcController>(config.controller)),
@@ -145,6 +150,16 @@ bool NavigationStack::takeoffRequested(TimeNs now) const {
 }
 
 const control::Command& NavigationStack::onGround(TimeNs now, FallbackCause& cause) {
+  if (odometry_) {
+    if (!stood_at_) stood_at_ = odometry_->position;
+    if (odometry_->position.z() - stood_at_->z() > kRiseOffTheGround ||
+        odometry_->velocity.norm() > kSpeedOffTheGround) {
+      // Already flying (taken off by hand): idling the motors now would drop it.
+      phase_ = FlightPhase::Flying;
+      next_path_tick_ = now;
+      return controller_->brake(*odometry_, nullptr, now);
+    }
+  }
   // Standing, nothing is flown until every input is healthy and the pilot asks.
   if (cause != FallbackCause::None || !takeoffRequested(now)) return controller_->idle(now);
   if (planning::takeoffBlocked(*map_, odometry_->position, config_.settings.takeoff.climb)) {

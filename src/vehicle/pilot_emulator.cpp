@@ -134,7 +134,7 @@ std::optional<msgs::JoystickCommand> PilotEmulator::update(TimeNs t, const Pilot
   Vec4 wanted;
   if (seen.landed) {
     activity_ = PilotActivity::TakingOff;
-    wanted = Vec4(0.0, 0.0, 1.0, 0.0);
+    wanted = Vec4(0.0, 0.0, elapsed >= script_.takeoff_after_s ? 1.0 : 0.0, 0.0);
   } else if (segment == script_.segments.end()) {
     wanted = followRoute(seen, dt);
   } else if (segment->pushes()) {

@@ -110,6 +110,7 @@ PilotScript PilotScript::fromYaml(const ConfigNode& node) {
   node.read("jerk_rate_hz", p.jerk_rate_hz, Range::closed(0.0, 10.0));
   node.read("jerk_amplitude", p.jerk_amplitude, Range::closed(0.0, 1.0));
   node.read("jerk_duration_s", p.jerk_duration_s, Range{0.0, 10.0, true, false});
+  node.read("takeoff_after_s", p.takeoff_after_s, Range::closed(0.0, 600.0));
   node.read("arrival_radius_m", p.arrival_radius_m, Range{0.0, 10.0, true, false});
   if (auto skill = node.optionalChild("skill")) p.skill = readSkill(*skill);
   for (const ConfigNode& w : node.childList("waypoints")) p.waypoints.push_back(readWaypoint(w));

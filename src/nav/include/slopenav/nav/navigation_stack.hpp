@@ -18,7 +18,9 @@
 //
 // A flight begins on the ground (takeoff.on_ground): the motors idle until the odometry is
 // initialised and the pilot pushes the up stick, then the stack climbs straight up in a column
-// (planning/takeoff.hpp) and, at the take-off height, starts the assisted flight.
+// (planning/takeoff.hpp) and, at the take-off height, starts the assisted flight. A drone the
+// pilot took off in the autopilot's own mode is seen rising on the odometry and flown assisted
+// at once (braking to a hold first), never idled.
 //
 // Failures brake and hold, inside the last valid corridor when there is one: invalid or lost
 // joystick, stale map (LiDAR dropout), stale odometry (IMU gap), LIO not ready or degenerate,
@@ -34,6 +36,7 @@
 #include <string>
 #include <utility>
 
+#include "slopenav/common/log.hpp"
 #include "slopenav/common/stats.hpp"
 #include "slopenav/control/mpc_controller.hpp"
 #include "slopenav/lio/lidar_inertial_odometry.hpp"
@@ -103,7 +106,9 @@ class NavigationStack {
  public:
   /// `pattern` is the LiDAR's scan pattern, which recovers the beams of returns that came back as
   /// points at the origin (no return, or the near-range blind zone). Throws ConfigError without one.
-  NavigationStack(const NavConfig& config, std::shared_ptr<const msgs::BeamPattern> pattern);
+  /// `log` receives the modules' notes on skipped inputs (stderr by default).
+  NavigationStack(const NavConfig& config, std::shared_ptr<const msgs::BeamPattern> pattern,
+                  Logger log = Logger());
 
   void onImu(const msgs::ImuSample& sample);
   void onLidarFrame(msgs::LidarFrame frame);
@@ -167,6 +172,7 @@ class NavigationStack {
   std::size_t seen_updates_ = 0;
 
   FlightPhase phase_ = FlightPhase::Flying;
+  std::optional<Vec3> stood_at_;      ///< the first odometry while standing on the ground
   Vec3 takeoff_from_ = Vec3::Zero();  ///< where the drone stood when the take-off began
   double takeoff_yaw_ = 0.0;
   TimeNs takeoff_start_ = -1;

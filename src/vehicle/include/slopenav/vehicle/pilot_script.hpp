@@ -17,6 +17,8 @@
 //     jerk_amplitude: 0.5
 //     jerk_duration_s: 0.3
 //     arrival_radius_m: 0.3        # a waypoint is reached within this distance
+//     takeoff_after_s: 1.0         # standing on the ground, the pilot pushes the up stick after
+//                                  #   this long (arming, the stack's start-up), then until airborne
 //     skill: {approach_gain_per_s: 1.0, speed_feedback_gain: 0.5, reaction_time_s: 0.2,
 //             yaw_gain_per_s: 1.5, yaw_min_distance_m: 1.0}
 //     waypoints:                   # followed in order
@@ -100,6 +102,7 @@ struct PilotScript {
   double jerk_amplitude = 0.5;
   double jerk_duration_s = 0.3;
   double arrival_radius_m = 0.3;
+  double takeoff_after_s = 1.0;
   PilotSkill skill;
   std::vector<PilotWaypoint> waypoints;
   std::vector<PilotSegment> segments;
