@@ -1,4 +1,4 @@
 slopenav_module(common
-  SOURCES types.cpp rng.cpp stats.cpp config.cpp tum.cpp point_cloud_ply.cpp huge_page_allocator.cpp
+  SOURCES types.cpp rng.cpp stats.cpp config.cpp parse_number.cpp output_files.cpp tum.cpp point_cloud_ply.cpp huge_page_allocator.cpp
           trajectory_cursor.cpp task_team.cpp
   DEPS Eigen3::Eigen yaml-cpp fmt::fmt spdlog::spdlog Threads::Threads)

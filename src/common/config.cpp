@@ -12,7 +12,9 @@
 namespace slopenav {
 
 bool Range::contains(double v) const {
-  if (std::isnan(v)) return false;
+  // A value read from a file or a command line is a number: never NaN nor an infinity, even
+  // where the range itself is unbounded.
+  if (!std::isfinite(v)) return false;
   const bool above_min = min_open ? v > min : v >= min;
   const bool below_max = max_open ? v < max : v <= max;
   return above_min && below_max;

@@ -92,6 +92,24 @@ TEST(Config, OutOfRangeNamesTheAllowedInterval) {
                     {"mode", "brake, hover", "'fly'"});
 }
 
+TEST(Config, NonFiniteValuesAreRejectedEvenWhereTheRangeIsUnbounded) {
+  struct Limit {
+    double value = 1.0;
+    static Limit load(const ConfigNode& root) {
+      Limit l;
+      root.read("value", l.value, Range::positive());
+      return l;
+    }
+  };
+  const auto load = [](const std::string& text) {
+    return Limit::load(ConfigNode::fromString("value: " + text, "limit.yaml"));
+  };
+  for (const char* text : {".inf", ".nan", "-.inf"})
+    expectConfigError([&] { load(text); }, {"limit.yaml", "value", "(0, inf)", text});
+  expectConfigError([&] { load("1e400"); }, {"limit.yaml", "value", "1e400"});  // beyond a double
+  EXPECT_EQ(load("1e300").value, 1e300);
+}
+
 TEST(Config, MissingRequiredKeyAndMissingFile) {
   expectConfigError([] { Sample::load(ConfigNode::fromString("steps: 2\n", "map.yaml")); },
                     {"map.yaml", "probability", "missing"});

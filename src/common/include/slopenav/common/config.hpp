@@ -45,8 +45,10 @@ struct Range {
   static Range atLeast(double lo) { return {lo, std::numeric_limits<double>::infinity()}; }
   static Range any() { return {}; }
 
+  /// Finite and within the bounds (an unbounded end still excludes the infinities).
   bool contains(double v) const;
-  std::string describe() const;  // e.g. "(0.5, 1]"
+  /// The interval for a message, bounds in %g style: "(0.5, 1]", "[0, inf)", "[1e-06, 1e+308]".
+  std::string describe() const;
 };
 
 /// One YAML mapping of a configuration file.

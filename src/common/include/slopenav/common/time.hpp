@@ -13,6 +13,10 @@ using TimeNs = std::int64_t;
 
 inline constexpr TimeNs kNsPerSecond = 1'000'000'000;
 
+/// The longest flight slopenav simulates, s: the cap of a scenario's duration and of every
+/// command-line duration (far inside the nanosecond clock's range of 292 years).
+inline constexpr double kMaxFlightSeconds = 3600.0;
+
 inline constexpr double toSeconds(TimeNs t) { return static_cast<double>(t) * 1e-9; }
 
 /// Rounds to the nearest nanosecond.
