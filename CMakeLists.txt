@@ -34,7 +34,7 @@ set(SLOPENAV_CONFIG_DIR "${CMAKE_SOURCE_DIR}/config")
 set(SLOPENAV_WEB_DIR "${CMAKE_SOURCE_DIR}/web")
 
 # Modules in dependency order.
-set(SLOPENAV_MODULES common msgs world vehicle sim mapping planning qp control kdtree lio nav eval)
+set(SLOPENAV_MODULES common cli msgs world vehicle sim mapping planning qp control kdtree lio nav eval)
 foreach(module IN LISTS SLOPENAV_MODULES)
   add_subdirectory(src/${module})
 endforeach()

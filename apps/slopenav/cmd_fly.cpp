@@ -9,6 +9,8 @@
 
 #include "commands.hpp"
 #include "progress.hpp"
+#include "slopenav/cli/options.hpp"
+#include "slopenav/common/output_files.hpp"
 #include "slopenav/eval/flight.hpp"
 
 namespace slopenav::app {
@@ -18,9 +20,9 @@ namespace {
 struct FlyOptions {
   std::string scenario = "narrow";
   std::filesystem::path out = "out/fly";
-  std::int64_t seed = -1;
-  double duration_s = 0.0;
-  double avoidance_distance_m = 0.0;
+  std::optional<std::uint64_t> seed;           // absent: the scenario's
+  std::optional<double> duration_s;            // absent: the scenario's
+  std::optional<double> avoidance_distance_m;  // absent: the scenario's
   bool ground_truth_odometry = false;
   bool inject_latency = false;
   std::string assistant = "slopenav";
@@ -38,14 +40,15 @@ void runFly(const FlyOptions& o, const GlobalOptions& g) {
   const sim::Scenario scenario = sim::Scenario::load(sim::resolveScenario(o.scenario, g.config_dir));
   const sim::SimulatorConfig sim_config = sim::SimulatorConfig::load(g.config_dir);
   const nav::NavConfig nav_config = nav::NavConfig::load(g.config_dir);
+  prepareOutputFolder(o.out, "--out");  // before the flight, not after it
   eval::FlightOptions options;
-  options.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.world.seed;
-  options.duration = fromSeconds(o.duration_s);
+  options.seed = o.seed.value_or(scenario.world.seed);
+  const double total_s = o.duration_s.value_or(scenario.duration_s);
+  options.duration = fromSeconds(total_s);
   options.ground_truth_odometry = o.ground_truth_odometry || nav_config.settings.ground_truth_odometry;
   options.inject_latency = o.inject_latency || nav_config.settings.inject_latency;
-  if (o.avoidance_distance_m > 0.0) options.avoidance_distance = o.avoidance_distance_m;
+  options.avoidance_distance = o.avoidance_distance_m;
 
-  const double total_s = o.duration_s > 0.0 ? o.duration_s : scenario.duration_s;
   const std::optional<eval::BaselineMode> baseline = assistants().at(o.assistant);
   spdlog::info("flying '{}' with {} (seed {}, {} s{}) -> {}", scenario.name, o.assistant, options.seed,
                total_s, options.ground_truth_odometry && !baseline ? ", GROUND-TRUTH ODOMETRY" : "",
@@ -77,12 +80,11 @@ void addFlyCommand(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--scenario", o->scenario, "built-in scenario name or a scenario .yaml file")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the flight's random processes (default: the scenario's)");
-  cmd->add_option("--duration", o->duration_s, "simulated seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--avoidance-distance", o->avoidance_distance_m,
-                  "obstacle avoidance distance d_0 in m (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+  cli::addSeed(*cmd, "--seed", o->seed, "seed of the flight's random processes (default: the scenario's)");
+  cli::addDuration(*cmd, "--duration", o->duration_s, "simulated seconds (default: the scenario's)");
+  cli::addNumber(*cmd, "--avoidance-distance", o->avoidance_distance_m,
+                 "obstacle avoidance distance d_0 in m (default: the scenario's)",
+                 sim::kAvoidanceDistanceRange);
   cmd->add_flag("--ground-truth-odometry", o->ground_truth_odometry,
                 "fly with the simulator's true odometry instead of the LIO (fault isolation)");
   cmd->add_flag("--inject-latency", o->inject_latency,

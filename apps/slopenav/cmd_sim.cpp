@@ -10,6 +10,8 @@
 
 #include "commands.hpp"
 #include "progress.hpp"
+#include "slopenav/cli/options.hpp"
+#include "slopenav/common/output_files.hpp"
 #include "slopenav/common/tum.hpp"
 #include "slopenav/sim/recording.hpp"
 #include "slopenav/sim/unassisted_flight.hpp"
@@ -21,17 +23,17 @@ namespace {
 
 struct SimOptions {
   std::string scenario = "narrow";
-  double duration_s = 0.0;  // 0: the scenario's own duration
+  std::optional<double> duration_s;  // absent: the scenario's own duration
   std::filesystem::path out = "out/sim";
-  std::int64_t seed = -1;  // -1: the scenario's seed
+  std::optional<std::uint64_t> seed;  // absent: the scenario's seed
 };
 
 void runSim(const SimOptions& o, const GlobalOptions& g) {
   const sim::Scenario scenario = sim::Scenario::load(sim::resolveScenario(o.scenario, g.config_dir));
   const sim::SimulatorConfig config = sim::SimulatorConfig::load(g.config_dir);
-  const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.world.seed;
-  const double duration_s = o.duration_s > 0.0 ? o.duration_s : scenario.duration_s;
-  std::filesystem::create_directories(o.out);
+  const std::uint64_t seed = o.seed.value_or(scenario.world.seed);
+  const double duration_s = o.duration_s.value_or(scenario.duration_s);
+  prepareOutputFolder(o.out, "--out");
 
   spdlog::info("building the world of '{}'", scenario.name);
   sim::Simulator sim(scenario, config, seed);
@@ -97,10 +99,9 @@ void addSimCommand(CLI::App& app, const GlobalOptions& options) {
       app.add_subcommand("sim", "fly the simulator unassisted and record its sensors and ground truth");
   cmd->add_option("--scenario", o->scenario, "built-in scenario name or a scenario .yaml file")
       ->capture_default_str();
-  cmd->add_option("--duration", o->duration_s, "simulated seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+  cli::addDuration(*cmd, "--duration", o->duration_s, "simulated seconds (default: the scenario's)");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the flight's random processes (default: the scenario's)");
+  cli::addSeed(*cmd, "--seed", o->seed, "seed of the flight's random processes (default: the scenario's)");
   cmd->callback([o, &options] { runSim(*o, options); });
 }
 

@@ -5,10 +5,12 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "bench_lio_estimator.hpp"
 #include "kdtree_bench.hpp"
 #include "machine_load.hpp"
+#include "slopenav/cli/options.hpp"
 
 namespace slopenav::bench {
 
@@ -27,10 +29,12 @@ struct BenchLioOptions {
   bool skip_static = false;
   bool skip_flights = false;
   bool skip_kdtree = false;
+  std::optional<double> max_flight_s;  // absent: whole flights
 };
 
 void runBenchLio(BenchLioOptions o, const std::filesystem::path& config_dir) {
   o.estimator.config_dir = config_dir;
+  o.estimator.max_flight_s = o.max_flight_s.value_or(0.0);
   o.kdtree.run_static_rebuild = !o.skip_static;
   nlohmann::json result;
   result["load_average_before"] = loadAverage();
@@ -73,19 +77,18 @@ void addBenchLioCommand(CLI::App& bench_group, const std::filesystem::path& conf
   CLI::App* cmd = bench_group.add_subcommand(
       "lio", "the LIO on simulated flights and the kd-tree against nanoflann (JSON on stdout)");
   cmd->add_flag("--json", options->json, "one-line JSON (the default is indented JSON)");
-  cmd->add_option("--seed", options->estimator.seed, "seed of the simulator's noise, wind and pilot");
-  cmd->add_option("--max-flight-s", options->estimator.max_flight_s, "cut every flight to this many seconds")
-      ->check(CLI::Range(2.0, 1000.0));
+  cli::addSeed(*cmd, "--seed", options->estimator.seed, "seed of the simulator's noise, wind and pilot");
+  cli::addNumber(*cmd, "--max-flight-s", options->max_flight_s, "cut every flight to this many seconds",
+                 Range::closed(2.0, 1000.0));
   cmd->add_option("--tum-dir", options->estimator.tum_dir,
                   "write the estimated and true trajectories here (TUM)");
   cmd->add_flag("--skip-static", options->skip_static, "skip the kd-tree's static nanoflann peer (~30 s)");
   cmd->add_flag("--skip-flights", options->skip_flights, "only the kd-tree part");
   cmd->add_flag("--skip-kdtree", options->skip_kdtree, "only the flights");
-  cmd->add_option("--kdtree-rounds", options->kdtree.rounds, "rounds of the kd-tree workload")
-      ->check(CLI::Range(1, 100'000));
-  cmd->add_option("--kdtree-repetitions", options->kdtree.repetitions,
-                  "runs of our tree and of nanoflann's dynamic index; the fastest of each counts")
-      ->check(CLI::Range(1, 100));
+  cli::addInteger(*cmd, "--kdtree-rounds", options->kdtree.rounds, "rounds of the kd-tree workload", 1,
+                  100'000);
+  cli::addInteger(*cmd, "--kdtree-repetitions", options->kdtree.repetitions,
+                  "runs of our tree and of nanoflann's dynamic index; the fastest of each counts", 1, 100);
   cmd->callback([options, &config_dir] { runBenchLio(*options, config_dir); });
 }
 

@@ -4,11 +4,13 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "machine_load.hpp"
 #include "map_benchmark.hpp"
 #include "simulated_flight.hpp"
+#include "slopenav/cli/options.hpp"
 #include "slopenav/common/config.hpp"
 #include "synthetic_flight.hpp"
 
@@ -23,12 +25,12 @@ struct BenchMapOptions {
   std::string map_config = std::string(SLOPENAV_CONFIG_DIR) + "/map.yaml";
   std::string lidar_config = std::string(SLOPENAV_CONFIG_DIR) + "/lidar.yaml";
   std::string scenario = "mavic-bench";
-  double duration = 0.0;  // 0: the source's own length
+  std::optional<double> duration;  // absent: the source's own length
   double speed = 2.0;
-  std::int64_t seed = -1;  // -1: the source's own seed
+  std::optional<std::uint64_t> seed;  // absent: the source's own seed
   bool no_octomap = false;
   bool paced = false;
-  int threads = 0;  // 0: the map configuration's
+  std::optional<int> threads;  // absent: the map configuration's
   std::string frames_csv;
 };
 
@@ -36,8 +38,8 @@ void runBenchMap(const BenchMapOptions& o) {
   const ConfigNode map_node = ConfigNode::loadFile(o.map_config);
   mapping::MapConfig config = mapping::MapConfig::fromYaml(map_node);
   map_node.finish();
-  if (o.threads > 0) {
-    config.threads = o.threads;
+  if (o.threads) {
+    config.threads = *o.threads;
     if (auto v = config.check()) throw ConfigError("--threads: " + v->what);
   }
 
@@ -52,7 +54,7 @@ void runBenchMap(const BenchMapOptions& o) {
     flight.scenario = o.scenario;
     flight.config_dir = o.config_dir;
     flight.speed = o.speed;
-    flight.duration = o.duration;
+    flight.duration = o.duration.value_or(0.0);
     flight.seed = o.seed;
     const SimulatedFlight recorded = recordSimulatedFlight(flight);
     options.scenario = recorded.scenario;
@@ -66,9 +68,9 @@ void runBenchMap(const BenchMapOptions& o) {
       pattern_config = msgs::Mid360PatternConfig::fromYaml(*p);
     const msgs::Mid360Pattern pattern(pattern_config);
     SyntheticFlightConfig flight;
-    if (o.duration > 0.0) flight.duration = o.duration;
+    flight.duration = o.duration.value_or(flight.duration);
     flight.speed = o.speed;
-    if (o.seed >= 0) flight.seed = static_cast<std::uint64_t>(o.seed);
+    flight.seed = o.seed.value_or(flight.seed);
     spdlog::info("bench map: synthetic flight of {} s at {} m/s", flight.duration, flight.speed);
     result = runMapBenchmark(makeSyntheticFlight(flight, pattern), config, pattern, options);
   }
@@ -95,21 +97,19 @@ void addBenchMapCommand(CLI::App& bench_group) {
   cmd->add_option("--lidar-config", options->lidar_config,
                   "synthetic source: LiDAR configuration file (scan pattern)")
       ->check(CLI::ExistingFile);
-  cmd->add_option(
-         "--duration", options->duration,
-         "flight length, s (0: the scenario's longest straight run at --speed; 6 s for the synthetic source)")
-      ->check(CLI::Range(0.0, 600.0));
-  cmd->add_option("--speed", options->speed, "flight speed, m/s")
-      ->check(CLI::Range(0.1, 20.0))
-      ->capture_default_str();
-  cmd->add_option("--seed", options->seed,
-                  "seed of the flight (-1: the scenario's or the synthetic scene's own)");
+  cli::addNumber(*cmd, "--duration", options->duration,
+                 "flight length, s (default: the scenario's longest straight run at --speed; 6 s for the "
+                 "synthetic source)",
+                 Range{0.0, 600.0, true, false});
+  cli::addNumber(*cmd, "--speed", options->speed, "flight speed, m/s", Range::closed(0.1, 20.0));
+  cli::addSeed(*cmd, "--seed", options->seed,
+               "seed of the flight (default: the scenario's or the synthetic scene's own)");
   cmd->add_flag("--no-octomap", options->no_octomap, "skip the OctoMap peer");
-  cmd->add_option(
-         "--threads", options->threads,
-         "threads of our map (1, 2, 4 or 8; default: the map configuration's); with more than one, the "
-         "frames are replayed on one thread too")
-      ->check(CLI::Range(1, 8));
+  cli::addInteger(
+      *cmd, "--threads", options->threads,
+      "threads of our map (1, 2, 4 or 8; default: the map configuration's); with more than one, the "
+      "frames are replayed on one thread too",
+      1, 8);
   cmd->add_flag(
       "--paced", options->paced,
       "hand the frames to our map at their own rate (30 Hz), as in flight, instead of back to back");

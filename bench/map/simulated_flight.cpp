@@ -78,7 +78,7 @@ SimulatedFlight recordSimulatedFlight(const SimulatedFlightConfig& c) {
   std::tie(pilot.gain_level, pilot.full_stick_speed_mps) =
       gainFor(c.speed, sim_config.vehicle.vehicle.manual_flight);
 
-  const std::uint64_t seed = c.seed >= 0 ? static_cast<std::uint64_t>(c.seed) : scenario.world.seed;
+  const std::uint64_t seed = c.seed.value_or(scenario.world.seed);
   const double duration = c.duration > 0.0 ? c.duration : out.run.length() / std::max(c.speed, 1e-3);
   spdlog::info("bench map: simulating '{}', a {:.1f} m straight run at {} m/s for {:.1f} s", scenario.name,
                out.run.length(), c.speed, duration);

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,7 @@ struct SimulatedFlightConfig {
   std::filesystem::path config_dir;      ///< the simulator's configuration folder
   double speed = 2.0;                    ///< m/s, the pilot's cruise speed along the run
   double duration = 0.0;                 ///< s of flight; 0: the run's length at `speed`
-  std::int64_t seed = -1;                ///< seed of the flight's random processes; -1: the scenario's
+  std::optional<std::uint64_t> seed;     ///< seed of the flight's random processes; absent: the scenario's
 };
 
 /// A straight piece of a polyline: consecutive legs whose directions differ by less than 1 deg.

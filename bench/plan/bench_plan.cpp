@@ -10,6 +10,7 @@
 #include "machine_load.hpp"
 #include "plan_frontend_bench.hpp"
 #include "qp_bench.hpp"
+#include "slopenav/cli/options.hpp"
 #include "slopenav/common/stats.hpp"
 #include "slopenav/common/stopwatch.hpp"
 #include "slopenav/eval/assistant.hpp"
@@ -164,20 +165,15 @@ void addBenchPlanCommand(CLI::App& bench_group, const std::filesystem::path& con
       ->capture_default_str();
   cmd->add_option("--scenario", options->scenario, "simulator source: scenario name or file")
       ->capture_default_str();
-  cmd->add_option("--duration", options->duration_s, "simulator source: seconds of flight")
-      ->check(CLI::Range(1.0, 3600.0))
-      ->capture_default_str();
-  cmd->add_option("--seed", options->seed, "seed of the flight")->capture_default_str();
-  cmd->add_option("--repetitions", options->repetitions,
-                  "timed calls per frontend problem (the median counts)")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  cmd->add_option("--replays", options->replays, "replays of every recorded QP (each tick's median counts)")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  cmd->add_option("--oracle-every", options->oracle_every, "Ipopt solves every this many QPs")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
+  cli::addNumber(*cmd, "--duration", options->duration_s, "simulator source: seconds of flight",
+                 Range::closed(1.0, kMaxFlightSeconds));
+  cli::addSeed(*cmd, "--seed", options->seed, "seed of the flight");
+  cli::addInteger(*cmd, "--repetitions", options->repetitions,
+                  "timed calls per frontend problem (the median counts)", 1, 1000);
+  cli::addInteger(*cmd, "--replays", options->replays,
+                  "replays of every recorded QP (each tick's median counts)", 1, 100);
+  cli::addInteger(*cmd, "--oracle-every", options->oracle_every, "Ipopt solves every this many QPs", 1,
+                  100000);
   cmd->callback([options, &config_dir] { runBenchPlan(*options, config_dir); });
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "machine_load.hpp"
+#include "slopenav/cli/options.hpp"
 #include "slopenav/common/stopwatch.hpp"
 #include "slopenav/sim/unassisted_flight.hpp"
 #include "slopenav/world/world_generator.hpp"
@@ -197,12 +198,11 @@ void addBenchSimCommand(CLI::App& bench_group) {
   cmd->add_option("--lidar-config", options->lidar_config,
                   "LiDAR configuration file (the simulator's other files are read beside it)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--seconds", options->seconds, "simulated LiDAR time per repetition, s")
-      ->check(CLI::Range(0.05, 60.0));
-  cmd->add_option("--speed", options->speed, "flight speed along the scenario's route, m/s")
-      ->check(CLI::Range(0.0, 10.0));
-  cmd->add_option("--repeats", options->repeats, "repetitions; the best is reported")
-      ->check(CLI::Range(1, 20));
+  cli::addNumber(*cmd, "--seconds", options->seconds, "simulated LiDAR time per repetition, s",
+                 Range::closed(0.05, 60.0));
+  cli::addNumber(*cmd, "--speed", options->speed, "flight speed along the scenario's route, m/s",
+                 Range::closed(0.0, 10.0));
+  cli::addInteger(*cmd, "--repeats", options->repeats, "repetitions; the best is reported", 1, 20);
   cmd->callback([options] { runBenchSim(*options); });
 }
 

@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <cstdio>
-#include <fstream>
+#include <iterator>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
 
+#include "slopenav/common/output_files.hpp"
+#include "slopenav/common/parse_number.hpp"
 #include "slopenav/common/rng.hpp"
 #include "slopenav/common/stats.hpp"
 #include "slopenav/eval/flight.hpp"
@@ -31,11 +33,15 @@ std::vector<CampaignFlight> campaignFlights(const CampaignSettings& settings) {
 }
 
 std::optional<std::pair<int, int>> parseShard(const std::string& label) {
-  int i = 0, n = 0;
-  char rest = 0;
-  if (std::sscanf(label.c_str(), "%d/%d%c", &i, &n, &rest) != 2 || n < 1 || i < 0 || i >= n)
+  const std::size_t slash = label.find('/');
+  if (slash == std::string::npos) return std::nullopt;
+  try {
+    const auto n = static_cast<int>(parseInteger(std::string_view(label).substr(slash + 1), 1, kMaxShards));
+    const auto i = static_cast<int>(parseInteger(std::string_view(label).substr(0, slash), 0, n - 1));
+    return std::pair(i, n);
+  } catch (const std::invalid_argument&) {
     return std::nullopt;
-  return std::pair(i, n);
+  }
 }
 
 namespace {
@@ -58,39 +64,64 @@ nlohmann::json runCampaign(const CampaignSettings& settings) {
   const std::vector<CampaignFlight> flights = campaignFlights(settings);
   const sim::SimulatorConfig sim_config = sim::SimulatorConfig::load(settings.config_dir);
   const nav::NavConfig nav_config = nav::NavConfig::load(settings.config_dir);
+  // Everything a flight reads, before the first one flies: a bad name stops the campaign here,
+  // not in a worker thread hours in.
+  std::map<std::string, sim::Scenario> scenarios;
+  for (const auto& name : settings.scenarios) {
+    if (!scenarios.contains(name))
+      scenarios.emplace(name, sim::Scenario::load(sim::resolveScenario(name, settings.config_dir)));
+  }
+  if (!settings.out_dir.empty()) prepareOutputFolder(settings.out_dir, "campaign output folder");
+
   std::vector<nlohmann::json> rows(flights.size());
+  std::vector<nlohmann::json> failures(flights.size());
   std::atomic<std::size_t> next{0};
   std::mutex log_mutex;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < flights.size(); i = next++) {
-      const CampaignFlight& f = flights[i];
-      std::uint64_t flight_seed = 0;
-      const sim::Scenario scenario = randomized(
-          sim::Scenario::load(sim::resolveScenario(f.scenario, settings.config_dir)), f.variant, flight_seed);
+  auto fly = [&](std::size_t i) {
+    const CampaignFlight& f = flights[i];
+    std::uint64_t flight_seed = 0;
+    const sim::Scenario scenario = randomized(scenarios.at(f.scenario), f.variant, flight_seed);
+    try {
       FlightOptions options;
       options.seed = flight_seed;
       options.duration = fromSeconds(settings.duration_s);
-      const std::filesystem::path out = settings.out_dir.empty()
-                                            ? std::filesystem::path()
-                                            : settings.out_dir / fmt::format("{}-{}", f.scenario, f.variant);
       const FlightResult r = flyScenario(scenario, sim_config, nav_config, options, {});
-      nlohmann::json row = {{"scenario", f.scenario}, {"variant", f.variant}, {"summary", r.summary}};
-      if (!out.empty()) {
+      if (!settings.out_dir.empty()) {
+        const std::filesystem::path out = settings.out_dir / fmt::format("{}-{}", f.scenario, f.variant);
         std::filesystem::create_directories(out);
-        std::ofstream(out / "summary.json") << r.summary.dump(2) << "\n";
+        writeTextFile(out / "summary.json", r.summary.dump(2) + "\n");
       }
       const std::lock_guard lock(log_mutex);
       spdlog::info("campaign: {}/{} {} #{}: {} collisions, {:.0f} m, min clearance {}", i + 1, flights.size(),
                    f.scenario, f.variant, r.summary["collisions"]["count"].get<int>(),
                    r.summary["trajectory_length_m"].get<double>(), r.summary["min_clearance_m"].dump());
-      rows[i] = std::move(row);
+      rows[i] = {{"scenario", f.scenario}, {"variant", f.variant}, {"summary", r.summary}};
+    } catch (const std::exception& e) {
+      // One flight's failure must not take the others' results with it (nor abort the process
+      // from this thread): it is reported with what reproduces it.
+      const std::lock_guard lock(log_mutex);
+      spdlog::error("campaign: {}/{} {} #{} (flight seed {}) failed: {}", i + 1, flights.size(), f.scenario,
+                    f.variant, flight_seed, e.what());
+      failures[i] = {{"scenario", f.scenario},
+                     {"variant", f.variant},
+                     {"flight_seed", flight_seed},
+                     {"error", e.what()}};
     }
+  };
+  auto worker = [&] {
+    for (std::size_t i = next++; i < flights.size(); i = next++) fly(i);
   };
   std::vector<std::thread> threads;
   for (int j = 0; j < std::max(1, settings.jobs); ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
 
-  return summarizeCampaign(campaignHeader(settings), rows);
+  const auto flown = [](const std::vector<nlohmann::json>& all) {
+    std::vector<nlohmann::json> kept;
+    std::copy_if(all.begin(), all.end(), std::back_inserter(kept),
+                 [](const auto& j) { return !j.is_null(); });
+    return kept;
+  };
+  return summarizeCampaign(campaignHeader(settings), flown(rows), flown(failures));
 }
 
 nlohmann::json campaignHeader(const CampaignSettings& settings) {
@@ -100,7 +131,8 @@ nlohmann::json campaignHeader(const CampaignSettings& settings) {
           {"shard", fmt::format("{}/{}", settings.shard_index, settings.shard_count)}};
 }
 
-nlohmann::json summarizeCampaign(nlohmann::json header, const std::vector<nlohmann::json>& rows) {
+nlohmann::json summarizeCampaign(nlohmann::json header, const std::vector<nlohmann::json>& rows,
+                                 const nlohmann::json& failed_flights) {
   double metres = 0.0;
   int collisions = 0;
   std::vector<double> clearances;
@@ -133,6 +165,7 @@ nlohmann::json summarizeCampaign(nlohmann::json header, const std::vector<nlohma
   header["min_clearance_per_flight_m"] = clearance;
   header["fallbacks"] = fallbacks;
   header["flight_results"] = rows;
+  header["failed_flights"] = failed_flights;
   return header;
 }
 
@@ -159,6 +192,7 @@ nlohmann::json mergeCampaignShards(const std::vector<nlohmann::json>& shards) {
   int count = 0;
   std::vector<int> seen;
   std::vector<nlohmann::json> rows;
+  nlohmann::json failed_flights = nlohmann::json::array();
   for (std::size_t k = 0; k < shards.size(); ++k) {
     const nlohmann::json& shard = shards[k];
     if (!isShard(shard)) {
@@ -181,6 +215,8 @@ nlohmann::json mergeCampaignShards(const std::vector<nlohmann::json>& shards) {
     if (seen[static_cast<std::size_t>(i)]++)
       throw std::invalid_argument(fmt::format("campaign merge: shard {} given twice", label));
     for (const auto& row : shard["flight_results"]) rows.push_back(row);
+    for (const auto& failed : shard.value("failed_flights", nlohmann::json::array()))
+      failed_flights.push_back(failed);
   }
   std::string missing;
   for (int i = 0; i < count; ++i) {
@@ -199,7 +235,7 @@ nlohmann::json mergeCampaignShards(const std::vector<nlohmann::json>& shards) {
   nlohmann::json header = id;
   header["shard"] = "0/1";
   header["merged_shards"] = count;
-  return summarizeCampaign(std::move(header), rows);
+  return summarizeCampaign(std::move(header), rows, failed_flights);
 }
 
 }  // namespace slopenav::eval

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "slopenav/common/time.hpp"
+
 namespace slopenav::sim {
 
 Scenario Scenario::load(const std::filesystem::path& file) {
@@ -13,8 +15,8 @@ Scenario Scenario::load(const std::filesystem::path& file) {
   s.name = file.stem().string();
   root.require("description");
   root.read("description", s.description);
-  root.read("duration_s", s.duration_s, Range{0.0, 3600.0, true, false});
-  root.read("avoidance_distance_m", s.avoidance_distance_m, Range{0.0, 5.0, true, false});
+  root.read("duration_s", s.duration_s, Range{0.0, kMaxFlightSeconds, true, false});
+  root.read("avoidance_distance_m", s.avoidance_distance_m, kAvoidanceDistanceRange);
   if (root.has("unknown_inflation_m")) {
     double r_unk = 0.0;
     root.read("unknown_inflation_m", r_unk, Range::closed(0.0, 5.0));

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <set>
 
+#include "slopenav/common/config.hpp"
 #include "slopenav/eval/campaign.hpp"
 
 using namespace slopenav;
@@ -23,19 +26,76 @@ TEST(Campaign, ShardsPartitionTheFlights) {
   EXPECT_EQ(total, 21u);
 }
 
-TEST(Campaign, AShortCampaignHasNoCollision) {
+namespace {
+
+// A campaign of the built-in scenarios, on two threads.
+eval::CampaignSettings campaignOf(std::vector<std::string> scenarios, int seeds, double duration_s) {
   eval::CampaignSettings s;
   s.config_dir = SLOPENAV_CONFIG_DIR;
-  s.scenarios = {"narrow", "dynamic"};
-  s.seeds = 1;
-  s.duration_s = 15.0;
+  s.scenarios = std::move(scenarios);
+  s.seeds = seeds;
+  s.duration_s = duration_s;
   s.jobs = 2;
+  return s;
+}
+
+}  // namespace
+
+TEST(Campaign, AShortCampaignHasNoCollision) {
+  const eval::CampaignSettings s = campaignOf({"narrow", "dynamic"}, 1, 15.0);
   const nlohmann::json r = eval::runCampaign(s);
   EXPECT_EQ(r["flights"].get<int>(), 2);
   EXPECT_GT(r["distance_km"].get<double>(), 0.0);
   EXPECT_EQ(r["collisions"].get<int>(), 0) << r.dump(2);
   EXPECT_EQ(r["collision_rate_per_km"].get<double>(), 0.0);
   EXPECT_GT(r["min_clearance_per_flight_m"]["min"].get<double>(), 0.0);
+}
+
+TEST(Campaign, AFailingFlightIsReportedWithItsSeedAndTheOthersAreKept) {
+  eval::CampaignSettings s = campaignOf({"narrow"}, 2, 1.0);
+  s.out_dir = std::filesystem::temp_directory_path() / "slopenav_campaign_failure";
+  std::filesystem::remove_all(s.out_dir);
+  std::filesystem::create_directories(s.out_dir);
+  std::ofstream(s.out_dir / "narrow-0") << "a file where flight 0 writes its folder\n";
+  const nlohmann::json r = eval::runCampaign(s);
+  EXPECT_EQ(r["flights"].get<int>(), 1);
+  ASSERT_EQ(r["failed_flights"].size(), 1u) << r.dump(2);
+  const nlohmann::json& failed = r["failed_flights"][0];
+  EXPECT_EQ(failed["scenario"], "narrow");
+  EXPECT_EQ(failed["variant"], 0);
+  EXPECT_TRUE(failed["flight_seed"].is_number_unsigned());
+  EXPECT_NE(failed["error"].get<std::string>().find("narrow-0"), std::string::npos) << failed.dump();
+  EXPECT_EQ(r["flight_results"][0]["variant"], 1);
+  EXPECT_TRUE(std::filesystem::exists(s.out_dir / "narrow-1" / "summary.json"));
+}
+
+TEST(Campaign, BadScenariosAndOutputFoldersStopItBeforeAnyFlight) {
+  eval::CampaignSettings s = campaignOf({"narrow", "no-such-scenario"}, 1, 1.0);
+  s.out_dir = std::filesystem::temp_directory_path() / "slopenav_campaign_bad_input";
+  std::filesystem::remove_all(s.out_dir);
+  EXPECT_THROW(eval::runCampaign(s), ConfigError);
+  EXPECT_FALSE(std::filesystem::exists(s.out_dir));  // stopped before anything was written
+  s.scenarios = {"narrow"};
+  std::ofstream(s.out_dir) << "a file, not a folder\n";
+  EXPECT_THROW(eval::runCampaign(s), std::runtime_error);
+  std::filesystem::remove(s.out_dir);
+}
+
+TEST(Campaign, MergeKeepsTheShardsFailedFlights) {
+  eval::CampaignSettings s;
+  s.scenarios = {"narrow"};
+  s.seeds = 2;
+  s.shard_count = 2;
+  std::vector<nlohmann::json> shards;
+  for (int i = 0; i < 2; ++i) {
+    s.shard_index = i;
+    const nlohmann::json failed = {
+        {{"scenario", "narrow"}, {"variant", i}, {"flight_seed", 7}, {"error", "x"}}};
+    shards.push_back(eval::summarizeCampaign(eval::campaignHeader(s), {}, failed));
+  }
+  const nlohmann::json merged = eval::mergeCampaignShards(shards);
+  ASSERT_EQ(merged["failed_flights"].size(), 2u);
+  EXPECT_EQ(merged["flights"].get<int>(), 0);
 }
 
 namespace {
@@ -117,6 +177,9 @@ TEST(Campaign, MergeRefusesIncompleteOrMixedShards) {
 TEST(Campaign, ShardLabelsParseOnlyWhenWellFormed) {
   EXPECT_EQ(eval::parseShard("0/1"), std::optional(std::pair(0, 1)));
   EXPECT_EQ(eval::parseShard("7/8"), std::optional(std::pair(7, 8)));
-  for (const char* bad : {"8/8", "-1/4", "1/0", "1", "a/b", "1/4x", ""})
+  EXPECT_EQ(eval::parseShard("9999/10000"), std::optional(std::pair(9999, eval::kMaxShards)));
+  // Counts that overflow an int, or exceed the bound, must not wrap into a small count.
+  for (const char* bad : {"8/8", "-1/4", "1/0", "1", "a/b", "1/4x", "", "0/99999999999999", "0/10001",
+                          "0/4294967297", "1/2/3", " 0/1", "0/+1"})
     EXPECT_FALSE(eval::parseShard(bad)) << bad;
 }

@@ -31,10 +31,16 @@ struct CampaignFlight {
 
 std::vector<CampaignFlight> campaignFlights(const CampaignSettings& settings);
 
-/// A shard label "i/n" as (i, n) with 0 <= i < n; nullopt when it is not one.
+/// The most shards a campaign is split into (a shard label's n; bounds what a merge allocates).
+inline constexpr int kMaxShards = 10000;
+
+/// A shard label "i/n" as (i, n) with 0 <= i < n <= kMaxShards; nullopt when it is not one.
 std::optional<std::pair<int, int>> parseShard(const std::string& label);
 
-/// Flies the settings' shard of the campaign; the JSON of summarizeCampaign.
+/// Flies the settings' shard of the campaign; the JSON of summarizeCampaign. Before the first
+/// flight every scenario is resolved and loaded (a ConfigError names a bad one) and the output
+/// folder, when given, is prepared. A flight that fails (throws) is caught: it is listed under
+/// `failed_flights` with its scenario, variant, flight seed and error, and the others fly on.
 nlohmann::json runCampaign(const CampaignSettings& settings);
 
 /// What identifies a campaign (scenarios, seeds, duration) and the shard.
@@ -42,8 +48,10 @@ nlohmann::json campaignHeader(const CampaignSettings& settings);
 
 /// The header plus the statistics of the flights' rows ({scenario, variant, summary}): flights,
 /// distance, collisions (total, by kind, per km), the per-flight minimum clearance distribution,
-/// the fallbacks by cause, and the rows themselves.
-nlohmann::json summarizeCampaign(nlohmann::json header, const std::vector<nlohmann::json>& rows);
+/// the fallbacks by cause, the rows themselves, and the flights that failed ({scenario, variant,
+/// flight_seed, error}; they count nowhere else).
+nlohmann::json summarizeCampaign(nlohmann::json header, const std::vector<nlohmann::json>& rows,
+                                 const nlohmann::json& failed_flights = nlohmann::json::array());
 
 /// One campaign from the results of all its shards (each the JSON runCampaign printed), in the
 /// order of the unsharded campaign. Throws std::invalid_argument, naming the result, when one is

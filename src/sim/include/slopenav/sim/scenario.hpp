@@ -14,6 +14,10 @@
 
 namespace slopenav::sim {
 
+/// The obstacle avoidance distances d_0 a flight may use, m: a scenario's `avoidance_distance_m`
+/// and `slopenav fly --avoidance-distance`.
+inline constexpr Range kAvoidanceDistanceRange{0.0, 5.0, true, false};
+
 struct Scenario {
   std::string name;         ///< the file's stem, e.g. "narrow"
   std::string description;  ///< one line

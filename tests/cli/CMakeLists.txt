@@ -1,0 +1,3 @@
+slopenav_test(test_cli
+  SOURCES test_options.cpp
+  DEPS slopenav::cli)
