@@ -69,6 +69,11 @@ ConfigNode ConfigNode::loadFile(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) {
     throw ConfigError(fmt::format("{}: configuration file not found", file.string()));
   }
+  if (!std::filesystem::is_regular_file(file)) {
+    throw ConfigError(
+        fmt::format("{}: not a configuration file ({})", file.string(),
+                    std::filesystem::is_directory(file) ? "it is a folder" : "not a regular file"));
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(file.string());

@@ -13,6 +13,7 @@ Scenario Scenario::load(const std::filesystem::path& file) {
   const ConfigNode root = ConfigNode::loadFile(file);
   Scenario s;
   s.name = file.stem().string();
+  s.file = file;
   root.require("description");
   root.read("description", s.description);
   root.read("duration_s", s.duration_s, Range{0.0, kMaxFlightSeconds, true, false});
@@ -41,30 +42,50 @@ Scenario Scenario::load(const std::filesystem::path& file) {
   return s;
 }
 
+namespace {
+
+// The entries of a folder named *.yaml, sorted (folders of that name included: they are errors).
+std::vector<std::filesystem::path> scenarioFiles(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> files;
+  if (!std::filesystem::is_directory(folder)) return files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
 std::vector<ScenarioListing> listScenarios(const std::filesystem::path& folder) {
   std::vector<ScenarioListing> out;
-  if (!std::filesystem::is_directory(folder)) return out;
-  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-    if (entry.path().extension() != ".yaml") continue;
-    const ConfigNode root = ConfigNode::loadFile(entry.path());
-    ScenarioListing listing{entry.path().stem().string(), "", entry.path()};
-    root.read("description", listing.description);
+  for (const auto& file : scenarioFiles(folder)) {
+    ScenarioListing listing{file.stem().string(), "", file, ""};
+    try {
+      listing.description = Scenario::load(file).description;
+    } catch (const std::exception& e) {
+      listing.error = e.what();
+    }
     out.push_back(std::move(listing));
   }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   return out;
 }
 
 std::filesystem::path resolveScenario(const std::string& name_or_path,
                                       const std::filesystem::path& config_dir) {
   const std::filesystem::path as_path(name_or_path);
-  if (as_path.extension() == ".yaml" && std::filesystem::exists(as_path)) return as_path;
+  if (as_path.extension() == ".yaml" || as_path.extension() == ".yml") {
+    if (!std::filesystem::exists(as_path))
+      throw ConfigError(fmt::format("{}: scenario file not found", name_or_path));
+    return as_path;
+  }
   const std::filesystem::path builtin = config_dir / "scenarios" / (name_or_path + ".yaml");
   if (std::filesystem::exists(builtin)) return builtin;
   std::vector<std::string> names;
-  for (const auto& s : listScenarios(config_dir / "scenarios")) names.push_back(s.name);
+  for (const auto& file : scenarioFiles(config_dir / "scenarios")) names.push_back(file.stem().string());
   throw ConfigError(fmt::format("no scenario '{}' (built-in: {}; or give the path of a scenario .yaml file)",
-                                name_or_path, fmt::join(names, ", ")));
+                                name_or_path,
+                                names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
 }
 
 }  // namespace slopenav::sim

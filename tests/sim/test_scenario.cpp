@@ -1,6 +1,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <set>
 #include <string>
@@ -17,6 +19,7 @@ TEST(Scenario, EveryBuiltInScenarioLoadsCompletely) {
   std::set<std::string> names;
   for (const auto& s : listed) {
     SCOPED_TRACE(s.name);
+    EXPECT_EQ(s.error, "");
     const Scenario scenario = Scenario::load(s.file);  // throws on any unread key
     names.insert(scenario.name);
     EXPECT_FALSE(scenario.description.empty());
@@ -102,4 +105,60 @@ TEST(Scenario, ResolvesNamesAndPathsAndListsKnownNames) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("narrow"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+// A fresh folder under the system's temporary folder.
+std::filesystem::path freshFolder(const std::string& name) {
+  const auto folder = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  return folder;
+}
+
+}  // namespace
+
+TEST(Scenario, AYmlFileAFolderNamedYamlAndAMissingFileAreToldApart) {
+  const auto folder = freshFolder("slopenav_scenario_paths");
+  std::ofstream(folder / "rope.yml") << fixture::kRopeScenario;
+  const auto yml = resolveScenario((folder / "rope.yml").string(), fixture::configDir());
+  EXPECT_EQ(Scenario::load(yml).name, "rope");
+  std::filesystem::create_directories(folder / "x.yaml");
+  try {
+    Scenario::load(resolveScenario((folder / "x.yaml").string(), fixture::configDir()));
+    FAIL() << "a folder loaded as a scenario";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (folder / "x.yaml").string() + ": not a configuration file (it is a folder)");
+  }
+  try {
+    resolveScenario((folder / "missing.yaml").string(), fixture::configDir());
+    FAIL() << "a missing file resolved";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), (folder / "missing.yaml").string() + ": scenario file not found");
+  }
+}
+
+TEST(Scenario, ListingReportsEachBrokenFileAndStillListsTheGoodOnes) {
+  const auto folder = freshFolder("slopenav_scenario_listing");
+  std::ofstream(folder / "good.yaml") << fixture::kRopeScenario;
+  std::ofstream(folder / "garbage.yaml") << "{{{ not: yaml [\n";
+  std::ofstream(folder / "typo.yaml") << std::string(fixture::kRopeScenario) + "duraton_s: 3\n";
+  std::filesystem::create_directories(folder / "folder.yaml");
+  std::ofstream(folder / "notes.txt") << "not a scenario\n";
+  const auto listed = listScenarios(folder);
+  ASSERT_EQ(listed.size(), 4u);  // sorted by name, notes.txt is no scenario file
+  EXPECT_EQ(listed[0].name, "folder");
+  EXPECT_NE(listed[0].error.find("it is a folder"), std::string::npos) << listed[0].error;
+  EXPECT_EQ(listed[1].name, "garbage");
+  EXPECT_NE(listed[1].error.find("garbage.yaml: not valid YAML"), std::string::npos) << listed[1].error;
+  EXPECT_EQ(listed[2].name, "good");
+  EXPECT_EQ(listed[2].error, "");
+  EXPECT_EQ(listed[2].description, "test: a rope ahead");
+  EXPECT_EQ(listed[3].name, "typo");
+  EXPECT_NE(listed[3].error.find("'duraton_s': unknown key"), std::string::npos) << listed[3].error;
+  // An empty folder, or none at all, lists nothing (the command says so).
+  EXPECT_TRUE(listScenarios(freshFolder("slopenav_scenario_none")).empty());
+  EXPECT_TRUE(listScenarios(folder / "no-such-folder").empty());
 }

@@ -19,8 +19,9 @@ namespace slopenav::sim {
 inline constexpr Range kAvoidanceDistanceRange{0.0, 5.0, true, false};
 
 struct Scenario {
-  std::string name;         ///< the file's stem, e.g. "narrow"
-  std::string description;  ///< one line
+  std::string name;            ///< the file's stem, e.g. "narrow"
+  std::filesystem::path file;  ///< the file it was loaded from (named in error messages)
+  std::string description;     ///< one line
   double duration_s = 120.0;
   /// The user-defined obstacle avoidance distance d_0 (= r_occ) this scenario flies with.
   double avoidance_distance_m = 0.3;
@@ -38,13 +39,19 @@ struct ScenarioListing {
   std::string name;
   std::string description;
   std::filesystem::path file;
+  /// Why the file cannot be used (not YAML, a bad key, a folder named x.yaml ...); empty when it
+  /// loads completely.
+  std::string error;
 };
 
-/// The scenarios of a folder (its *.yaml files), sorted by name.
+/// The scenarios of a folder (every entry named *.yaml), sorted by name, each loaded completely:
+/// a broken file is listed with its error, so one bad file neither hides the others nor passes
+/// as a scenario. Empty when the folder has none or does not exist.
 std::vector<ScenarioListing> listScenarios(const std::filesystem::path& folder);
 
-/// A scenario given by name (looked up in <config_dir>/scenarios) or by path to a YAML file.
-/// Throws ConfigError listing the known names when there is no such scenario.
+/// A scenario given by path to a YAML file (a name ending in .yaml or .yml) or by name (looked up
+/// in <config_dir>/scenarios). Throws ConfigError when the file does not exist, listing the known
+/// names when a name is unknown.
 std::filesystem::path resolveScenario(const std::string& name_or_path,
                                       const std::filesystem::path& config_dir);
 
