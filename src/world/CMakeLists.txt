@@ -8,6 +8,7 @@ slopenav_module(world
     ply.cpp
     scenario_world.cpp
     scene.cpp
+    solids.cpp
     structures.cpp
     terrain_field.cpp
     vegetation.cpp

@@ -300,11 +300,16 @@ struct Scene::Impl {
     const Impl* self;
     Vec3 p;
     double search_radius;
+    std::span<const std::uint32_t> ignored;
     NearestObstacle best;
+
+    bool ignores(std::uint32_t object) const {
+      return std::find(ignored.begin(), ignored.end(), object) != ignored.end();
+    }
   };
 
   bool offer(NearestState& st, const SurfacePoint& sp, std::uint32_t object, RTCPointQuery* query) const {
-    if (sp.distance > st.search_radius || sp.distance >= st.best.distance) return false;
+    if (sp.distance > st.search_radius || sp.distance >= st.best.distance || st.ignores(object)) return false;
     st.best = {sp.distance, sp.point, objects[object].kind, object};
     // Shrink the query (rounded up, so that float rounding never culls an equal primitive).
     query->radius = std::nextafter(static_cast<float>(std::max(0.0, sp.distance)), INFINITY);
@@ -453,10 +458,15 @@ void Scene::intersect(std::span<const RayQuery> rays, std::span<const ActorShape
 }
 
 NearestObstacle Scene::nearest(const Vec3& p, double search_radius, TimeNs t) const {
+  return nearest(p, search_radius, t, {});
+}
+
+NearestObstacle Scene::nearest(const Vec3& p, double search_radius, TimeNs t,
+                               std::span<const std::uint32_t> ignored) const {
   requireFinite(p, "query point");
   if (!(search_radius >= 0.0)) throw std::invalid_argument("Scene::nearest: search radius must be >= 0");
   const Impl& s = *impl_;
-  Impl::NearestState st{&s, p, search_radius, {}};
+  Impl::NearestState st{&s, p, search_radius, ignored, {}};
   RTCPointQuery query;
   query.x = static_cast<float>(p.x());
   query.y = static_cast<float>(p.y());
@@ -471,6 +481,7 @@ NearestObstacle Scene::nearest(const Vec3& p, double search_radius, TimeNs t) co
     rtcPointQuery(s.curve_query_scene, &query, &context, &Impl::closestSegment, &st);
   }
   for (std::size_t i = 0; i < s.actors.size(); ++i) {
+    if (st.ignores(s.first_actor_id + static_cast<std::uint32_t>(i))) continue;
     const ActorShape shape = shapeAt(s.actors[i], t);
     for (int k = 0; k < shape.capsule_count; ++k) {
       const SurfacePoint sp = closestOnCapsule(p, shape.capsules[static_cast<std::size_t>(k)]);

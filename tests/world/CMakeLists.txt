@@ -6,5 +6,6 @@ slopenav_test(test_world
     test_ply.cpp
     test_scenarios.cpp
     test_scene.cpp
+    test_solids.cpp
     test_world_generator.cpp
   DEPS slopenav::world)

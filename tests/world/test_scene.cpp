@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 #include <thread>
 
 #include "slopenav/common/rng.hpp"
@@ -60,9 +61,12 @@ World randomWorld(std::uint64_t seed) {
   return w;
 }
 
-NearestObstacle bruteForceNearest(const World& w, const Vec3& p) {
+// The nearest of the static objects but the ignored ones.
+NearestObstacle bruteForceNearest(const World& w, const Vec3& p,
+                                  const std::set<std::uint32_t>& ignored = {}) {
   NearestObstacle best;
   for (std::size_t i = 0; i < w.meshes.size(); ++i) {
+    if (ignored.contains(static_cast<std::uint32_t>(i))) continue;
     const auto& m = w.meshes[i];
     for (const auto& t : m.triangles) {
       const Vec3 q = closestPointOnTriangle(p, m.vertices[t[0]].cast<double>(),
@@ -71,6 +75,7 @@ NearestObstacle bruteForceNearest(const World& w, const Vec3& p) {
     }
   }
   for (std::size_t i = 0; i < w.curves.size(); ++i) {
+    if (ignored.contains(w.firstCurveId() + static_cast<std::uint32_t>(i))) continue;
     const auto& c = w.curves[i];
     for (std::size_t k = 0; k + 1 < c.points.size(); ++k) {
       const SurfacePoint sp =
@@ -101,6 +106,35 @@ TEST(Scene, NearestMatchesBruteForceOnTrianglesAndCurves) {
   // Both kinds of primitive were the answer often enough for the comparison to mean something.
   EXPECT_GT(curve_answers, 50);
   EXPECT_GT(mesh_answers, 50);
+}
+
+TEST(Scene, NearestAmongTheOthersMatchesBruteForceWithoutTheIgnoredObjects) {
+  World w = randomWorld(5);
+  WalkingPersonSpec person;
+  person.path = {Vec3(0, 0, -1), Vec3(0, 0.5, -1)};
+  w.actors.push_back(WalkingPerson(person));
+  const Scene scene(w);
+  // Every third mesh and curve, and the person.
+  std::vector<std::uint32_t> ignored;
+  for (std::uint32_t id = 0; id < w.firstActorId(); id += 3) ignored.push_back(id);
+  ignored.push_back(w.firstActorId());
+  const std::set<std::uint32_t> ignored_set(ignored.begin(), ignored.end());
+  Rng rng(6);
+  int changed = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Vec3 p(rng.uniform(-6, 6), rng.uniform(-6, 6), rng.uniform(-6, 6));
+    const NearestObstacle expected = bruteForceNearest(w, p, ignored_set);
+    const NearestObstacle got = scene.nearest(p, 50.0, 0, ignored);
+    ASSERT_NEAR(got.distance, expected.distance, 2e-6) << "at point " << i;
+    EXPECT_FALSE(ignored_set.contains(got.object_id));
+    if (scene.nearest(p, 50.0, 0).object_id != got.object_id) ++changed;
+  }
+  EXPECT_GT(changed, 50);  // the ignored objects were often the nearest
+  // Next to the person: with it ignored, the answer is the static world's.
+  const Vec3 at_person(0, 0, 0.2);
+  EXPECT_EQ(scene.nearest(at_person, 50.0, 0).kind, ObjectKind::Person);
+  EXPECT_NEAR(scene.nearest(at_person, 50.0, 0, std::vector<std::uint32_t>{w.firstActorId()}).distance,
+              bruteForceNearest(w, at_person).distance, 2e-6);
 }
 
 TEST(Scene, NearestRespectsTheSearchRadius) {

@@ -96,6 +96,10 @@ class Scene {
   /// Exact closest surface within search_radius (triangles and round curves exactly, actors at
   /// time t included). Nets and foliage count as solid here: touching a net is a collision.
   NearestObstacle nearest(const Vec3& p, double search_radius, TimeNs t) const;
+  /// The same among all objects but the `ignored` ones (e.g. the ground a drone rests on, or the
+  /// actors when only the static world counts).
+  NearestObstacle nearest(const Vec3& p, double search_radius, TimeNs t,
+                          std::span<const std::uint32_t> ignored) const;
 
   /// Smallest (distance - radius) over world-frame spheres approximating a body.
   BodyContact bodyClearance(const std::vector<Sphere>& body_spheres, TimeNs t,
