@@ -77,7 +77,8 @@ void addFlyCommand(CLI::App& app, const GlobalOptions& options) {
   auto o = std::make_shared<FlyOptions>();
   auto* cmd = app.add_subcommand(
       "fly", "an assisted inspection flight of a scenario with the whole stack, and its report");
-  cmd->add_option("--scenario", o->scenario, "built-in scenario name or a scenario .yaml file")
+  cmd->add_option("--scenario", o->scenario,
+                  "built-in scenario name, or the path of a scenario .yaml or .yml file")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
   cli::addSeed(*cmd, "--seed", o->seed, "seed of the flight's random processes (default: the scenario's)");

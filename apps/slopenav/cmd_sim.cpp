@@ -97,7 +97,8 @@ void addSimCommand(CLI::App& app, const GlobalOptions& options) {
   auto o = std::make_shared<SimOptions>();
   auto* cmd =
       app.add_subcommand("sim", "fly the simulator unassisted and record its sensors and ground truth");
-  cmd->add_option("--scenario", o->scenario, "built-in scenario name or a scenario .yaml file")
+  cmd->add_option("--scenario", o->scenario,
+                  "built-in scenario name, or the path of a scenario .yaml or .yml file")
       ->capture_default_str();
   cli::addDuration(*cmd, "--duration", o->duration_s, "simulated seconds (default: the scenario's)");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();

@@ -17,6 +17,7 @@
 #include "slopenav/common/rng.hpp"
 #include "slopenav/common/stats.hpp"
 #include "slopenav/eval/flight.hpp"
+#include "slopenav/sim/scenario_geometry.hpp"
 
 namespace slopenav::eval {
 
@@ -68,8 +69,12 @@ nlohmann::json runCampaign(const CampaignSettings& settings) {
   // not in a worker thread hours in.
   std::map<std::string, sim::Scenario> scenarios;
   for (const auto& name : settings.scenarios) {
-    if (!scenarios.contains(name))
-      scenarios.emplace(name, sim::Scenario::load(sim::resolveScenario(name, settings.config_dir)));
+    if (scenarios.contains(name)) continue;
+    const sim::Scenario& scenario =
+        scenarios.emplace(name, sim::Scenario::load(sim::resolveScenario(name, settings.config_dir)))
+            .first->second;
+    // In its own world (each variant's is checked again when it flies: its seed moves the bumps).
+    sim::checkScenarioGeometry(scenario, sim_config.vehicle.vehicle.quadrotor.size());
   }
   if (!settings.out_dir.empty()) prepareOutputFolder(settings.out_dir, "campaign output folder");
 

@@ -1,3 +1,3 @@
 slopenav_module(sim
-  SOURCES scenario.cpp simulator.cpp recording.cpp unassisted_flight.cpp
+  SOURCES scenario.cpp scenario_geometry.cpp simulator.cpp recording.cpp unassisted_flight.cpp
   DEPS slopenav::world slopenav::vehicle)

@@ -83,9 +83,9 @@ std::filesystem::path resolveScenario(const std::string& name_or_path,
   if (std::filesystem::exists(builtin)) return builtin;
   std::vector<std::string> names;
   for (const auto& file : scenarioFiles(config_dir / "scenarios")) names.push_back(file.stem().string());
-  throw ConfigError(fmt::format("no scenario '{}' (built-in: {}; or give the path of a scenario .yaml file)",
-                                name_or_path,
-                                names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
+  throw ConfigError(
+      fmt::format("no scenario '{}' (built-in: {}; or give the path of a scenario .yaml or .yml file)",
+                  name_or_path, names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
 }
 
 }  // namespace slopenav::sim

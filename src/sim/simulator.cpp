@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "slopenav/sim/scenario_geometry.hpp"
+
 namespace slopenav::sim {
 
 namespace {
@@ -51,6 +53,7 @@ Simulator::Simulator(const Scenario& scenario, const SimulatorConfig& config, st
       gimbal_(config.vehicle.vehicle.gimbal),
       pilot_(scenario.pilot, Rng(seed).fork(kPilotStream).next(), 0),
       contact_period_(periodOf(config.settings.contact_check_rate_hz)) {
+  checkScenarioGeometry(scenario_, world_, *scene_, config.vehicle.vehicle.quadrotor.size());
   command_.throttle = config.vehicle.vehicle.quadrotor.hoverThrottle();
   frame_poses_.reserve(static_cast<std::size_t>(lidar_->framePeriod() / quadrotor_.period()) + 2);
   actor_positions_.reserve(world_.actors.size());

@@ -75,6 +75,19 @@ TEST(Campaign, BadScenariosAndOutputFoldersStopItBeforeAnyFlight) {
   std::filesystem::remove_all(s.out_dir);
   EXPECT_THROW(eval::runCampaign(s), ConfigError);
   EXPECT_FALSE(std::filesystem::exists(s.out_dir));  // stopped before anything was written
+  // A scenario that loads, with a waypoint inside a box.
+  const auto boxed = std::filesystem::temp_directory_path() / "slopenav_campaign_boxed.yaml";
+  std::ofstream(boxed)
+      << "description: boxed\nstart: {position: [0, 0, 1.5]}\nworld:\n  terrain: {inclination_deg: 0}\n"
+         "  boxes: [{position: [3, 0], size_m: [1, 1, 2]}]\npilot:\n  waypoints: [{p: [3, 0, 1]}]\n";
+  s.scenarios = {"narrow", boxed.string()};
+  try {
+    eval::runCampaign(s);
+    ADD_FAILURE() << "a waypoint inside a box was flown";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("pilot.waypoints[0].p"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(s.out_dir));
   s.scenarios = {"narrow"};
   std::ofstream(s.out_dir) << "a file, not a folder\n";
   EXPECT_THROW(eval::runCampaign(s), std::runtime_error);

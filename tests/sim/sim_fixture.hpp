@@ -10,6 +10,12 @@ namespace slopenav::sim::fixture {
 
 inline std::filesystem::path configDir() { return SLOPENAV_CONFIG_DIR; }
 
+/// The simulator configuration of the project, loaded once per test program.
+inline const SimulatorConfig& config() {
+  static const SimulatorConfig c = SimulatorConfig::load(configDir());
+  return c;
+}
+
 /// A scenario from YAML text (written to a temporary file, so the loader is the real one).
 inline Scenario scenarioFromText(const std::string& name, const std::string& yaml) {
   const auto file = std::filesystem::temp_directory_path() / (name + ".yaml");

@@ -11,11 +11,6 @@ using namespace slopenav::sim;
 
 namespace {
 
-const SimulatorConfig& config() {
-  static const SimulatorConfig c = SimulatorConfig::load(fixture::configDir());
-  return c;
-}
-
 // Steps with the current command for `seconds`, counting what the sensors produced.
 struct Counts {
   int imu = 0, lidar = 0, joystick = 0;
@@ -40,7 +35,7 @@ Counts run(Simulator& sim, double seconds) {
 }  // namespace
 
 TEST(Simulator, SensorRatesAreThoseOfTheRealDrone) {
-  Simulator sim(fixture::scenarioFromText("sim_rates", fixture::kRopeScenario), config(), 1);
+  Simulator sim(fixture::scenarioFromText("sim_rates", fixture::kRopeScenario), fixture::config(), 1);
   const Counts c = run(sim, 2.0);
   EXPECT_EQ(c.imu, 400);      // 200 Hz
   EXPECT_EQ(c.lidar, 60);     // 30 Hz
@@ -50,7 +45,7 @@ TEST(Simulator, SensorRatesAreThoseOfTheRealDrone) {
 }
 
 TEST(Simulator, HoversInPlaceAtTheHoverThrottle) {
-  Simulator sim(fixture::scenarioFromText("sim_hover", fixture::kRopeScenario), config(), 1);
+  Simulator sim(fixture::scenarioFromText("sim_hover", fixture::kRopeScenario), fixture::config(), 1);
   const Vec3 start = sim.truthState().position;
   run(sim, 5.0);
   EXPECT_LT((sim.truthState().position - start).norm(), 0.05);
@@ -59,7 +54,7 @@ TEST(Simulator, HoversInPlaceAtTheHoverThrottle) {
 }
 
 TEST(Simulator, FramesArePublishedAfterTheirEndWithTheirTimeBase) {
-  Simulator sim(fixture::scenarioFromText("sim_frames", fixture::kRopeScenario), config(), 1);
+  Simulator sim(fixture::scenarioFromText("sim_frames", fixture::kRopeScenario), fixture::config(), 1);
   const TimeNs period = sim.lidar().framePeriod();
   const auto& pattern = sim.lidar().pattern();
   for (int i = 0; i < 5;) {
@@ -79,7 +74,7 @@ TEST(Simulator, FramesArePublishedAfterTheirEndWithTheirTimeBase) {
 TEST(Simulator, SameSeedSameBytesOtherSeedOtherNoise) {
   const Scenario scenario = fixture::scenarioFromText("sim_det", fixture::kRopeScenario);
   auto record = [&](std::uint64_t seed) {
-    Simulator sim(scenario, config(), seed);
+    Simulator sim(scenario, fixture::config(), seed);
     std::vector<msgs::LidarPoint> points;
     std::vector<double> imu;
     sim::flyUnassisted(sim, fromSeconds(1.0), 100.0, [&](const Simulator&, const SensorOutputs& out) {
@@ -99,7 +94,7 @@ TEST(Simulator, FlyingIntoAThinRopeIsAContactWithTheRope) {
   std::string yaml = fixture::kRopeScenario;
   // The pilot pushes forward, through the rope 3 m ahead.
   yaml += "  segments:\n    - {start_s: 1, duration_s: 6, forward: 0.6, left: 0, up: 0, yaw: 0}\n";
-  Simulator sim(fixture::scenarioFromText("sim_rope", yaml), config(), 1);
+  Simulator sim(fixture::scenarioFromText("sim_rope", yaml), fixture::config(), 1);
   sim::flyUnassisted(sim, fromSeconds(8.0), 100.0, {});
   ASSERT_FALSE(sim.contacts().empty());
   const Contact& c = sim.contacts().front();
@@ -116,7 +111,7 @@ TEST(Simulator, StopOnCollisionEndsTheFlightAtTheFirstContactAndOtherwiseItFlies
   const Scenario scenario = fixture::scenarioFromText("sim_rope_stop", yaml);
   for (const bool stop : {true, false}) {
     SCOPED_TRACE(stop ? "stop_on_collision" : "continue");
-    SimulatorConfig c = config();
+    SimulatorConfig c = fixture::config();
     c.settings.stop_on_collision = stop;
     Simulator sim(scenario, c, 1);
     sim::flyUnassisted(sim, fromSeconds(8.0), 100.0, {});
@@ -144,7 +139,7 @@ TEST(Simulator, ThePilotSeesTheActorsWhereTheyAreAtEachTick) {
   yaml += "  skill: {reaction_time_s: 0}\n";
   yaml += "  segments: [{start_s: 0, duration_s: 5, push_toward_actor: 0}]\n";
   yaml += "actors:\n  - {type: person, path: [{p: [3, -4, 0]}, {p: [3, 4, 0]}], speed_mps: 2}\n";
-  Simulator sim(fixture::scenarioFromText("sim_push_actor", yaml), config(), 1);
+  Simulator sim(fixture::scenarioFromText("sim_push_actor", yaml), fixture::config(), 1);
   std::vector<double> left;
   while (sim.now() < fromSeconds(4.0)) {
     const TimeNs t = sim.now();
