@@ -21,3 +21,10 @@ add_test(NAME SimRecordingIsByteIdenticalForTheSameSeed
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sim_determinism.sh $<TARGET_FILE:slopenav>
                  ${CMAKE_CURRENT_BINARY_DIR}/sim_determinism_check)
 set_tests_properties(SimRecordingIsByteIdenticalForTheSameSeed PROPERTIES TIMEOUT 300)
+
+# Bad input to the program (numbers, outputs, scenario files, a failing campaign flight, a start
+# inside a box): a clear message and a non-zero exit before any flight.
+add_test(NAME BadInputIsRefusedBeforeAnyFlight
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input.sh $<TARGET_FILE:slopenav> ${SLOPENAV_CONFIG_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/bad_input_check)
+set_tests_properties(BadInputIsRefusedBeforeAnyFlight PROPERTIES TIMEOUT 300)
