@@ -102,7 +102,9 @@ class GeometryCheck {
 
  private:
   [[noreturn]] void fail(const std::string& key, const Vec3& p, const std::string& what) const {
-    throw ConfigError(fmt::format("{}: key '{}' = {}: {}", scenario_.file.string(), key, at(p), what));
+    const std::string source =
+        scenario_.file.empty() ? fmt::format("scenario '{}'", scenario_.name) : scenario_.file.string();
+    throw ConfigError(fmt::format("{}: key '{}' = {}: {}", source, key, at(p), what));
   }
   std::string name(std::uint32_t object_id) const {
     return fmt::format("{} (object {})", world::toString(scene_.object(object_id).kind), object_id);
