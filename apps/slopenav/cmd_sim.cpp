@@ -11,6 +11,8 @@
 
 #include "commands.hpp"
 #include "progress.hpp"
+#include "slopenav/cli/options.hpp"
+#include "slopenav/common/output_files.hpp"
 #include "slopenav/common/tum.hpp"
 #include "slopenav/sim/recording.hpp"
 #include "slopenav/sim/unassisted_flight.hpp"
@@ -26,18 +28,18 @@ namespace {
 
 struct SimOptions {
   std::string scenario = "narrow";
-  double duration_s = 0.0;  // 0: the scenario's own duration
+  std::optional<double> duration_s;  // absent: the scenario's own duration
   std::filesystem::path out = "out/sim";
-  std::int64_t seed = -1;        // -1: the scenario's seed
-  std::filesystem::path rosbag;  // empty: no bag
+  std::optional<std::uint64_t> seed;  // absent: the scenario's seed
+  std::filesystem::path rosbag;       // empty: no bag
 };
 
 void runSim(const SimOptions& o, const GlobalOptions& g) {
   const sim::Scenario scenario = sim::Scenario::load(sim::resolveScenario(o.scenario, g.config_dir));
   const sim::SimulatorConfig config = sim::SimulatorConfig::load(g.config_dir);
-  const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.world.seed;
-  const double duration_s = o.duration_s > 0.0 ? o.duration_s : scenario.duration_s;
-  std::filesystem::create_directories(o.out);
+  const std::uint64_t seed = o.seed.value_or(scenario.world.seed);
+  const double duration_s = o.duration_s.value_or(scenario.duration_s);
+  prepareOutputFolder(o.out, "--out");
 
   spdlog::info("building the world of '{}'", scenario.name);
   sim::Simulator sim(scenario, config, seed);
@@ -109,12 +111,12 @@ void addSimCommand(CLI::App& app, const GlobalOptions& options) {
   auto o = std::make_shared<SimOptions>();
   auto* cmd =
       app.add_subcommand("sim", "fly the simulator unassisted and record its sensors and ground truth");
-  cmd->add_option("--scenario", o->scenario, "built-in scenario name or a scenario .yaml file")
+  cmd->add_option("--scenario", o->scenario,
+                  "built-in scenario name, or the path of a scenario .yaml or .yml file")
       ->capture_default_str();
-  cmd->add_option("--duration", o->duration_s, "simulated seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+  cli::addDuration(*cmd, "--duration", o->duration_s, "simulated seconds (default: the scenario's)");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the flight's random processes (default: the scenario's)");
+  cli::addSeed(*cmd, "--seed", o->seed, "seed of the flight's random processes (default: the scenario's)");
 #if SLOPENAV_WITH_ROS
   cmd->add_option(
       "--rosbag", o->rosbag,

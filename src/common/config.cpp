@@ -12,7 +12,9 @@
 namespace slopenav {
 
 bool Range::contains(double v) const {
-  if (std::isnan(v)) return false;
+  // A value read from a file or a command line is a number: never NaN nor an infinity, even
+  // where the range itself is unbounded.
+  if (!std::isfinite(v)) return false;
   const bool above_min = min_open ? v > min : v >= min;
   const bool below_max = max_open ? v < max : v <= max;
   return above_min && below_max;
@@ -66,6 +68,11 @@ std::string describeValue(const YAML::Node& n) {
 ConfigNode ConfigNode::loadFile(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) {
     throw ConfigError(fmt::format("{}: configuration file not found", file.string()));
+  }
+  if (!std::filesystem::is_regular_file(file)) {
+    throw ConfigError(
+        fmt::format("{}: not a configuration file ({})", file.string(),
+                    std::filesystem::is_directory(file) ? "it is a folder" : "not a regular file"));
   }
   YAML::Node root;
   try {

@@ -9,4 +9,4 @@ add_custom_command(
 
 slopenav_module(eval
   SOURCES truth_registration.cpp assistant.cpp baseline_assistant.cpp closed_loop.cpp metrics.cpp voxel_cloud.cpp report.cpp flight.cpp experiments.cpp campaign.cpp ${report_source}
-  DEPS slopenav::sim slopenav::nav nlohmann_json::nlohmann_json)
+  DEPS slopenav::sim slopenav::nav nlohmann_json::nlohmann_json spdlog::spdlog)

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "slopenav/sim/scenario_geometry.hpp"
+
 namespace slopenav::sim {
 
 namespace {
@@ -60,6 +62,7 @@ Simulator::Simulator(const Scenario& scenario, const SimulatorConfig& config, st
       pilot_(scenario.pilot, Rng(seed).fork(kPilotStream).next(), 0),
       faults_(scenario.faults, Rng(seed).fork(kFaultStream).next()),
       contact_period_(periodOf(config.settings.contact_check_rate_hz)) {
+  checkScenarioGeometry(scenario_, world_, *scene_, config.vehicle.vehicle.quadrotor.size());
   const auto& body = config.vehicle.vehicle.quadrotor;
   if (scenario.world.start_on_ground) {
     // Standing on whatever is below the start (terrain, or a box as a pad), motors stopped.
